@@ -1,11 +1,15 @@
 /**
  * Axis-aligned boxes: transform by a matrix (centre/extent vs 8 corners vs three's Box3) and the
- * ray–box slab test (raymath with and without its far-distance pad, three's Ray). Errors: float32
- * ulps of the box's magnitude; false-miss rate on grazing rays against an exact rational oracle.
+ * ray–box slab test (raymath with and without its far-distance pad, three's Ray), for one ray per
+ * box and for one ray against 64 boxes, beside the cost of only reading each library's inputs.
+ * Errors: float32 ulps of the box's magnitude; false-miss rate on grazing rays against an exact
+ * rational oracle.
  */
 import { do_not_optimize } from 'mitata';
 import * as THREE from 'three';
 import * as ra from '../src/aabb.js';
+import { inverseDirection } from '../src/ray.js';
+import { intersectRayBoxes } from '../src/batch.js';
 import { Rng } from '../test/oracle/rng.js';
 import { ulpF32 } from '../test/oracle/ulp.js';
 import { transformBox8, randomAffine as oracleAffine } from '../test/oracle/box.js';
@@ -65,6 +69,23 @@ export function slabUnpadded(box: Box, ray: Ray): number {
   return t0 <= t1 ? t0 : Infinity;
 }
 
+/**
+ * The floor under any ray–box test on raymath's storage: only read the 13 inputs (12 Float32Array
+ * elements over four arrays, and tMax) and add them, no slab arithmetic. Against three's whole
+ * `Ray.intersectsBox` it shows how much of the call is spent reading Float32Array elements.
+ */
+export function readRayBoxInputs(box: Box, ray: Ray): number {
+  const o = ray.origin, d = ray.direction, lo = box.min, hi = box.max;
+  return o[0] + o[1] + o[2] + d[0] + d[1] + d[2] + lo[0] + lo[1] + lo[2] + hi[0] + hi[1] + hi[2] + ray.tMax;
+}
+
+/** The same floor on three's storage (doubles in object fields). */
+interface V3 { x: number; y: number; z: number }
+export function readThreeRayBoxInputs(box: { min: V3; max: V3 }, ray: { origin: V3; direction: V3 }): number {
+  const o = ray.origin, d = ray.direction, lo = box.min, hi = box.max;
+  return o.x + o.y + o.z + d.x + d.y + d.z + lo.x + lo.y + lo.z + hi.x + hi.y + hi.z;
+}
+
 function randomBox(rng: Rng): Box {
   const c = rng.vec3(-5, 5);
   const e = [rng.range(0.1, 3), rng.range(0.1, 3), rng.range(0.1, 3)];
@@ -104,6 +125,28 @@ function speed(): SpeedCase[] {
   }
   const out: Box = { min: new Float32Array(3), max: new Float32Array(3) };
   const tOut = new THREE.Box3();
+  // one ray against POOL boxes (a BVH walk, a picking ray over a scene's boxes): the ray is the
+  // same for every box; its origin and direction are those of rays[0], aimed at the middle of the
+  // boxes, so about half of them are hit
+  const one = { origin: Float32Array.of(-20, -17, -14), direction: new Float32Array(3), tMax: Infinity };
+  {
+    const aim = [0.5, -0.5, 0.25], l = Math.hypot(aim[0] - one.origin[0], aim[1] - one.origin[1], aim[2] - one.origin[2]);
+    for (let k = 0; k < 3; k++) one.direction[k] = (aim[k] - one.origin[k]) / l;
+  }
+  const oneInv = inverseDirection(new Float32Array(3), one);
+  const packed = new Float32Array(6 * POOL), tOut64 = new Float32Array(POOL);
+  // boxes spread along the ray's path so that some are hit and some missed
+  const spread: Box[] = [], tSpread: any[] = [];
+  for (let i = 0; i < POOL; i++) {
+    const s = rng.range(5, 40), c = [0, 1, 2].map((k) => one.origin[k] + s * one.direction[k] + rng.range(-2.5, 2.5));
+    const e = [rng.range(0.2, 2), rng.range(0.2, 2), rng.range(0.2, 2)];
+    const b = { min: Float32Array.of(c[0] - e[0], c[1] - e[1], c[2] - e[2]), max: Float32Array.of(c[0] + e[0], c[1] + e[1], c[2] + e[2]) };
+    spread.push(b);
+    packed.set(b.min, 6 * i); packed.set(b.max, 6 * i + 3);
+    tSpread.push(new THREE.Box3(new THREE.Vector3(b.min[0], b.min[1], b.min[2]), new THREE.Vector3(b.max[0], b.max[1], b.max[2])));
+  }
+  const tOne = new THREE.Ray(new THREE.Vector3(one.origin[0], one.origin[1], one.origin[2]), new THREE.Vector3(one.direction[0], one.direction[1], one.direction[2]));
+  const hits64 = intersectRayBoxes(tOut64, one, packed), threeHits64 = tSpread.filter((b: unknown) => tOne.intersectsBox(b)).length;
   return [
     { op: 'aabb.transform', method: 'transform', lib: 'raymath', calls: POOL, note: 'centre/extent (Arvo) for affine m', fn: () => { for (let i = 0; i < POOL; i++) ra.transform(out, boxes[i], M[i]); do_not_optimize(out); } },
     { op: 'aabb.transform', method: '8 corners', lib: 'bench', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) eightCorners(out, boxes[i], M[i]); do_not_optimize(out); } },
@@ -113,6 +156,12 @@ function speed(): SpeedCase[] {
     { op: 'aabb.intersectRay', method: 'intersectRayInverse', lib: 'raymath', calls: POOL, note: '1/d precomputed', fn: () => { let s = 0; for (let i = 0; i < POOL; i++) { const r = rays[i]; s += ra.intersectRayInverse(boxes[i], r.origin, inv[i], r.tMax); } do_not_optimize(s); } },
     { op: 'aabb.intersectRay', method: 'slab without pad', lib: 'bench', calls: POOL, fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += slabUnpadded(boxes[i], rays[i]); do_not_optimize(s); } },
     { op: 'aabb.intersectRay', method: 'Ray.intersectsBox', lib: 'three', calls: POOL, fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += tRay[i].intersectsBox(tBox[i]) ? 1 : 0; do_not_optimize(s); } },
+    { op: 'aabb.intersectRay', method: 'read the inputs only (Float32Array)', lib: 'bench', calls: POOL, note: 'floor: no slab arithmetic', fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += readRayBoxInputs(boxes[i], rays[i]); do_not_optimize(s); } },
+    { op: 'aabb.intersectRay', method: 'read the inputs only (three objects)', lib: 'bench', calls: POOL, note: 'floor: no slab arithmetic', fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += readThreeRayBoxInputs(tBox[i], tRay[i]); do_not_optimize(s); } },
+    { op: 'aabb.ray×64 boxes', method: 'batch.intersectRayBoxes', lib: 'raymath', calls: POOL, note: `boxes packed in one Float32Array; ${hits64} of ${POOL} hit`, fn: () => { do_not_optimize(intersectRayBoxes(tOut64, one, packed)); do_not_optimize(tOut64); } },
+    { op: 'aabb.ray×64 boxes', method: 'intersectRayInverse loop', lib: 'raymath', calls: POOL, note: '1/d once', fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += ra.intersectRayInverse(spread[i], one.origin, oneInv, one.tMax); do_not_optimize(s); } },
+    { op: 'aabb.ray×64 boxes', method: 'intersectRay loop', lib: 'raymath', calls: POOL, fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += ra.intersectRay(spread[i], one); do_not_optimize(s); } },
+    { op: 'aabb.ray×64 boxes', method: 'Ray.intersectsBox loop', lib: 'three', calls: POOL, note: `${threeHits64} of ${POOL} hit`, fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += tOne.intersectsBox(tSpread[i]) ? 1 : 0; do_not_optimize(s); } },
   ];
 }
 

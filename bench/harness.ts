@@ -48,6 +48,15 @@ export interface CaseResult {
   /** (max − min) / median over runs */
   spread: number;
   note?: string;
+  /** the operation's first set of runs spread more than {@link REMEASURE_SPREAD}; these are the second set */
+  remeasured?: boolean;
+}
+
+/** Spread over runs above which an operation is measured once more (see {@link timeCases}). */
+export const REMEASURE_SPREAD = 0.2;
+
+function spreadOf(runs: readonly number[]): number {
+  return (Math.max(...runs) - Math.min(...runs)) / median(runs);
 }
 
 export interface TimingOptions {
@@ -80,6 +89,7 @@ export function caseKey(c: { op: string; lib: Lib; method?: string }): string {
  */
 export async function timeCases(cases: readonly SpeedCase[], opts: TimingOptions): Promise<CaseResult[]> {
   const perCase: number[][] = cases.map(() => []);
+  const remeasured: boolean[] = cases.map(() => false);
   const ops = [...new Set(cases.map((c) => c.op))];
   const total = cases.length * opts.runs;
   let done = 0;
@@ -91,25 +101,37 @@ export async function timeCases(cases: readonly SpeedCase[], opts: TimingOptions
       const end = Date.now() + opts.warmupMs;
       for (let i = 0; i < 200 && Date.now() < end; i++) cases[k].fn();
     }
-    for (let r = 0; r < opts.runs; r++) {
-      for (let j = 0; j < idx.length; j++) {
-        const k = idx[(j + r) % idx.length];
-        const c = cases[k];
-        // gc: false — without --expose-gc mitata would allocate 1 GB before each measurement to force one
-        const stats = await measure(c.fn, { min_cpu_time: opts.minCpuMs * 1e6, min_samples: opts.minSamples, batch_samples: 256, gc: false });
-        perCase[k].push(stats.p50 / c.calls);
-        done++;
+    // An operation whose runs disagree by more than REMEASURE_SPREAD in some case (a burst of load
+    // on the shared machine, or a JIT state that did not last) is measured once more, and the
+    // second set of runs is the one kept; the record marks it.
+    let again = false;
+    for (let attempt = 0; attempt < 2; attempt++) {
+      for (const k of idx) perCase[k] = [];
+      for (let r = 0; r < opts.runs; r++) {
+        for (let j = 0; j < idx.length; j++) {
+          const k = idx[(j + r) % idx.length];
+          const c = cases[k];
+          // gc: false — without --expose-gc mitata would allocate 1 GB before each measurement to force one
+          const stats = await measure(c.fn, { min_cpu_time: opts.minCpuMs * 1e6, min_samples: opts.minSamples, batch_samples: 256, gc: false });
+          perCase[k].push(stats.p50 / c.calls);
+          if (attempt === 0) done++;
+        }
       }
+      if (attempt === 1 || !idx.some((k) => spreadOf(perCase[k]) > REMEASURE_SPREAD)) break;
+      again = true;
+      for (const k of idx) remeasured[k] = true;
     }
     const el = (Date.now() - t0) / 1000;
     const ref = idx.find((k) => cases[k].lib === 'raymath') ?? idx[0];
-    opts.log(`  [${done}/${total}] ${op}: ${idx.length} cases × ${opts.runs} runs, raymath ${median(perCase[ref]).toFixed(2)} ns  (${el.toFixed(0)} s elapsed, ~${((el / done) * (total - done)).toFixed(0)} s left)`);
+    opts.log(`  [${done}/${total}] ${op}: ${idx.length} cases × ${opts.runs} runs${again ? ' (measured twice: the first runs spread > 20 %)' : ''}, raymath ${median(perCase[ref]).toFixed(2)} ns  (${el.toFixed(0)} s elapsed, ~${((el / done) * (total - done)).toFixed(0)} s left)`);
   }
   return cases.map((c, k) => {
     const runs = perCase[k];
     const m = median(runs);
-    const spread = (Math.max(...runs) - Math.min(...runs)) / m;
-    return { op: c.op, method: c.method, lib: c.lib, runs, median: m, min: Math.min(...runs), spread, note: c.note };
+    const spread = spreadOf(runs);
+    const r: CaseResult = { op: c.op, method: c.method, lib: c.lib, runs, median: m, min: Math.min(...runs), spread, note: c.note };
+    if (remeasured[k]) r.remeasured = true;
+    return r;
   });
 }
 

@@ -6,8 +6,8 @@
  *
  * Options: --quick (fewer samples and inputs, under a minute; writes to dist/bench-quick/ so the
  * published figures stay those of a full run), --speed-only, --accuracy-only, --runs N (timing
- * runs, ≥ 3), --no-write (print only). A partial run (--speed-only, --accuracy-only) also writes
- * to dist/bench-quick/.
+ * runs, ≥ 3), --family NAME[,NAME…] (those families only, e.g. aabb), --no-write (print only). A partial run
+ * (--speed-only, --accuracy-only, --family) also writes to dist/bench-quick/.
  */
 import { cpus, release, type as osType, arch } from 'node:os';
 import { timeCases, type CaseResult, type SpeedCase } from './harness.js';
@@ -26,6 +26,7 @@ const quick = process.argv.includes('--quick');
 const speedOnly = process.argv.includes('--speed-only');
 const accuracyOnly = process.argv.includes('--accuracy-only');
 const write = !process.argv.includes('--no-write');
+const only = argValue('--family')?.split(',');
 const runs = Math.max(3, Number(argValue('--runs') ?? (quick ? 3 : 5)));
 const minCpuMs = quick ? 10 : 200;
 const accuracyN = quick ? 1000 : 20000;
@@ -48,6 +49,7 @@ async function main(): Promise<void> {
   if (!accuracyOnly) {
     const cases: SpeedCase[] = [];
     for (const f of FAMILIES) {
+      if (only !== undefined && !only.includes(f.name)) continue;
       const c = f.speed();
       cases.push(...c);
     }
@@ -60,7 +62,7 @@ async function main(): Promise<void> {
   let accuracy: Accuracy[] = [];
   if (!speedOnly) {
     log(`\n2. accuracy: ${accuracyN} inputs per regime`);
-    accuracy = runAccuracy(FAMILIES, accuracyN, log);
+    accuracy = runAccuracy(only === undefined ? FAMILIES : FAMILIES.filter((f) => only.includes(f.name)), accuracyN, log);
   }
 
   const results: Results = {
@@ -74,7 +76,7 @@ async function main(): Promise<void> {
     chart: FAMILIES.flatMap((f: Family) => f.chart),
   };
   if (write) {
-    const partial = quick || speedOnly || accuracyOnly;
+    const partial = quick || speedOnly || accuracyOnly || only !== undefined;
     log('\n3. writing results, chart and stability report');
     await writeOutputs(results, log, partial ? 'dist/bench-quick' : undefined);
   }
