@@ -109,33 +109,18 @@ function inPlaneRay(rng: Rng, box: Box): Ray {
   return o;
 }
 
-function speed(): SpeedCase[] {
-  const rng = new Rng(51);
-  const boxes: Box[] = [], M: Float32Array[] = [], rays: Ray[] = [], inv: Float32Array[] = [];
-  const tBox: any[] = [], tM: any[] = [], tRay: any[] = [];
-  for (let i = 0; i < POOL; i++) {
-    const b = randomBox(rng);
-    boxes.push(b); M.push(rng.affine());
-    const r = randomRay(rng, b);
-    rays.push(r);
-    inv.push(Float32Array.of(1 / (r.direction[0] + 0), 1 / (r.direction[1] + 0), 1 / (r.direction[2] + 0)));
-    tBox.push(new THREE.Box3(new THREE.Vector3(b.min[0], b.min[1], b.min[2]), new THREE.Vector3(b.max[0], b.max[1], b.max[2])));
-    tM.push(new THREE.Matrix4().fromArray(M[i]));
-    tRay.push(new THREE.Ray(new THREE.Vector3(r.origin[0], r.origin[1], r.origin[2]), new THREE.Vector3(r.direction[0], r.direction[1], r.direction[2])));
-  }
-  const out: Box = { min: new Float32Array(3), max: new Float32Array(3) };
-  const tOut = new THREE.Box3();
-  // one ray against POOL boxes (a BVH walk, a picking ray over a scene's boxes): the ray is the
-  // same for every box; its origin and direction are those of rays[0], aimed at the middle of the
-  // boxes, so about half of them are hit
-  const one = { origin: Float32Array.of(-20, -17, -14), direction: new Float32Array(3), tMax: Infinity };
-  {
-    const aim = [0.5, -0.5, 0.25], l = Math.hypot(aim[0] - one.origin[0], aim[1] - one.origin[1], aim[2] - one.origin[2]);
-    for (let k = 0; k < 3; k++) one.direction[k] = (aim[k] - one.origin[k]) / l;
-  }
-  const oneInv = inverseDirection(new Float32Array(3), one);
-  const packed = new Float32Array(6 * POOL), tOut64 = new Float32Array(POOL);
-  // boxes spread along the ray's path so that some are hit and some missed
+/**
+ * One ray against POOL boxes (a BVH walk, a picking ray over a scene's boxes): the same ray for
+ * every box, from (−20, −17, −14) towards (0.5, −0.5, 0.25); the boxes are strewn along it, up to
+ * 2.5 off its path, so that about half of them are hit. Each box is given as an object, packed into
+ * one Float32Array (6 floats per box), and as a three Box3.
+ */
+export function oneRayScene(rng: Rng) {
+  const one: Ray = { origin: Float32Array.of(-20, -17, -14), direction: new Float32Array(3), tMax: Infinity };
+  const aim = [0.5, -0.5, 0.25], l = Math.hypot(aim[0] - one.origin[0], aim[1] - one.origin[1], aim[2] - one.origin[2]);
+  for (let k = 0; k < 3; k++) one.direction[k] = (aim[k] - one.origin[k]) / l;
+  const oneInv = inverseDirection(new Float64Array(3), one);
+  const packed = new Float32Array(6 * POOL);
   const spread: Box[] = [], tSpread: any[] = [];
   for (let i = 0; i < POOL; i++) {
     const s = rng.range(5, 40), c = [0, 1, 2].map((k) => one.origin[k] + s * one.direction[k] + rng.range(-2.5, 2.5));
@@ -146,6 +131,27 @@ function speed(): SpeedCase[] {
     tSpread.push(new THREE.Box3(new THREE.Vector3(b.min[0], b.min[1], b.min[2]), new THREE.Vector3(b.max[0], b.max[1], b.max[2])));
   }
   const tOne = new THREE.Ray(new THREE.Vector3(one.origin[0], one.origin[1], one.origin[2]), new THREE.Vector3(one.direction[0], one.direction[1], one.direction[2]));
+  return { one, oneInv, packed, spread, tSpread, tOne };
+}
+
+function speed(): SpeedCase[] {
+  const rng = new Rng(51);
+  const boxes: Box[] = [], M: Float32Array[] = [], rays: Ray[] = [], inv: Float64Array[] = [];
+  const tBox: any[] = [], tM: any[] = [], tRay: any[] = [];
+  for (let i = 0; i < POOL; i++) {
+    const b = randomBox(rng);
+    boxes.push(b); M.push(rng.affine());
+    const r = randomRay(rng, b);
+    rays.push(r);
+    inv.push(Float64Array.of(1 / (r.direction[0] + 0), 1 / (r.direction[1] + 0), 1 / (r.direction[2] + 0)));
+    tBox.push(new THREE.Box3(new THREE.Vector3(b.min[0], b.min[1], b.min[2]), new THREE.Vector3(b.max[0], b.max[1], b.max[2])));
+    tM.push(new THREE.Matrix4().fromArray(M[i]));
+    tRay.push(new THREE.Ray(new THREE.Vector3(r.origin[0], r.origin[1], r.origin[2]), new THREE.Vector3(r.direction[0], r.direction[1], r.direction[2])));
+  }
+  const out: Box = { min: new Float32Array(3), max: new Float32Array(3) };
+  const tOut = new THREE.Box3();
+  const { one, oneInv, packed, spread, tSpread, tOne } = oneRayScene(rng);
+  const tOut64 = new Float32Array(POOL);
   const hits64 = intersectRayBoxes(tOut64, one, packed), threeHits64 = tSpread.filter((b: unknown) => tOne.intersectsBox(b)).length;
   return [
     { op: 'aabb.transform', method: 'transform', lib: 'raymath', calls: POOL, note: 'centre/extent (Arvo) for affine m', fn: () => { for (let i = 0; i < POOL; i++) ra.transform(out, boxes[i], M[i]); do_not_optimize(out); } },

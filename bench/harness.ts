@@ -123,7 +123,7 @@ export async function timeCases(cases: readonly SpeedCase[], opts: TimingOptions
     }
     const el = (Date.now() - t0) / 1000;
     const ref = idx.find((k) => cases[k].lib === 'raymath') ?? idx[0];
-    opts.log(`  [${done}/${total}] ${op}: ${idx.length} cases × ${opts.runs} runs${again ? ' (measured twice: the first runs spread > 20 %)' : ''}, raymath ${median(perCase[ref]).toFixed(2)} ns  (${el.toFixed(0)} s elapsed, ~${((el / done) * (total - done)).toFixed(0)} s left)`);
+    opts.log(`  [${done}/${total}] ${op}: ${idx.length} cases × ${opts.runs} runs${again ? ' (measured twice: the first runs spread > ${REMEASURE_SPREAD * 100} %)' : ''}, raymath ${median(perCase[ref]).toFixed(2)} ns  (${el.toFixed(0)} s elapsed, ~${((el / done) * (total - done)).toFixed(0)} s left)`);
   }
   return cases.map((c, k) => {
     const runs = perCase[k];

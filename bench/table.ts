@@ -19,8 +19,8 @@ export const TARGETS: Target[] = [
   { label: 'ray–OBB vs three OBB.intersectRay', num: { op: 'obb.intersectRay', lib: 'raymath' }, den: { op: 'obb.intersectRay', lib: 'three' }, max: 0.2 },
   { label: 'AABB × affine vs three Box3.applyMatrix4', num: { op: 'aabb.transform', lib: 'raymath', method: 'transform' }, den: { op: 'aabb.transform', lib: 'three' }, max: 0.3 },
   { label: 'ray–AABB vs three Ray.intersectsBox', num: { op: 'aabb.intersectRay', lib: 'raymath', method: 'intersectRay' }, den: { op: 'aabb.intersectRay', lib: 'three' }, max: 0.8 },
-  // not an issue target: the single-call target above is out of reach on Float32Array storage (see
-  // the 'read the inputs only' rows), so the tier meant for many boxes is held to the same bound
+  // the single-call target above is out of reach on Float32Array storage (see the 'read the inputs
+  // only' rows of the benchmark); the tier meant for many boxes is held to the same bound
   { label: 'one ray × 64 boxes: batch.intersectRayBoxes vs three Ray.intersectsBox loop', num: { op: 'aabb.ray×64 boxes', lib: 'raymath', method: 'batch.intersectRayBoxes' }, den: { op: 'aabb.ray×64 boxes', lib: 'three' }, max: 0.8 },
   { label: '10^4 points: batch vs three applyMatrix4 loop', num: { op: 'batch.transformPoints', lib: 'raymath' }, den: { op: 'batch.transformPoints', lib: 'three' }, max: 0.7 },
   { label: '10^4 points: batch vs gl-matrix transformMat4 loop', num: { op: 'batch.transformPoints', lib: 'raymath' }, den: { op: 'batch.transformPoints', lib: 'gl-matrix' }, max: 0.5 },

@@ -367,12 +367,21 @@ export function intersectRay(box: AABBLike, ray: RayLike): number {
 }
 
 /**
- * {@link intersectRay} with the reciprocal direction precomputed, for testing one ray against many
- * boxes (a BVH walk): `invDirection[i] = 1 / direction[i]` (a ±0 component gives ±Infinity; both
- * signs work; `inverseDirection` in `raymath/ray` computes it). Same result as
- * {@link intersectRay} for the same ray, bit for bit.
+ * The reciprocal direction as {@link intersectRayInverse} takes it: doubles (a `Float64Array` or a
+ * plain array). A `Float32Array` is refused by the type: storing `1/d` in float32 rounds it by up to
+ * 2^-24 relative, far more than the far-distance pad covers, and then 10.5 % of the exact grazing
+ * hits in test/stability/raybox.test.ts come out as misses.
  */
-export function intersectRayInverse(box: AABBLike, origin: ReadonlyNumArray, invDirection: ReadonlyNumArray, tMax: number): number {
+export type InverseDirection = Float64Array | ReadonlyArray<number>;
+
+/**
+ * {@link intersectRay} with the reciprocal direction precomputed, for testing one ray against many
+ * boxes (a BVH walk): `invDirection[i] = 1 / direction[i]` in double precision (a ±0 component
+ * gives ±Infinity; both signs work; `inverseDirection` in `raymath/ray` computes it into a
+ * `Float64Array` or plain array, see {@link InverseDirection}). Same result as {@link intersectRay}
+ * for the same ray, bit for bit.
+ */
+export function intersectRayInverse(box: AABBLike, origin: ReadonlyNumArray, invDirection: InverseDirection, tMax: number): number {
   const lo = box.min, hi = box.max;
   const ox = origin[0], oy = origin[1], oz = origin[2], ix = invDirection[0], iy = invDirection[1], iz = invDirection[2];
   const l0 = lo[0], l1 = lo[1], l2 = lo[2], h0 = hi[0], h1 = hi[1], h2 = hi[2];

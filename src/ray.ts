@@ -77,9 +77,11 @@ export function copy<T extends MutableRayLike>(out: T, ray: RayLike): T {
 /**
  * The reciprocal direction `1 / d` per component, written to `out`: the input of
  * `intersectRayInverse` (in `raymath/aabb`), which tests one ray against many boxes without a
- * division per box. A ±0 component gives ±Infinity, which that test handles. Returns `out`.
+ * division per box. A ±0 component gives ±Infinity, which that test handles. `out` holds doubles
+ * (a `Float64Array` or a plain array; the type refuses a `Float32Array`, whose rounding of `1/d`
+ * would void that test's guarantee on grazing rays). Returns `out`.
  */
-export function inverseDirection<T extends NumArray>(out: T, ray: RayLike): T {
+export function inverseDirection<T extends Float64Array | number[]>(out: T, ray: RayLike): T {
   const d = ray.direction;
   const x = 1 / d[0], y = 1 / d[1], z = 1 / d[2];
   out[0] = x; out[1] = y; out[2] = z;

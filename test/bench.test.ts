@@ -10,7 +10,9 @@ import { basisFamily, basisRegimes } from '../bench/basis.js';
 import { normalFamily } from '../bench/normal.js';
 import { mat4Family } from '../bench/mat4.js';
 import { quatFamily, interpError } from '../bench/quat.js';
-import { aabbFamily } from '../bench/aabb.js';
+import { aabbFamily, oneRayScene, readRayBoxInputs } from '../bench/aabb.js';
+import { intersectRay, intersectRayInverse } from '../src/aabb.js';
+import { intersectRayBoxes } from '../src/batch.js';
 import { obbFamily } from '../bench/obb.js';
 import { slerpRef } from './oracle/quat.js';
 import { Errors, Rate, type Accuracy } from '../bench/stats.js';
@@ -98,6 +100,27 @@ describe('accuracy numbers come from the oracles', () => {
     const obb = obbFamily.accuracy({ n: 600, seed: 4 });
     expect(row(obb, 'raymath intersects', 'float32 beams overlapping 1 %').wrong).toBe(0);
     expect(row(obb, 'three OBB.intersectsOBB', 'float32 beams overlapping 1 %').wrong).toBeGreaterThan(0);
+  });
+});
+
+describe('the timed ray–box cases compare like with like', () => {
+  it('one ray × 64 boxes: the batch kernel, both loops and three hit the same boxes, about half', () => {
+    const { one, oneInv, packed, spread, tSpread, tOne } = oneRayScene(new Rng(3));
+    const t = new Float32Array(spread.length);
+    const hits = intersectRayBoxes(t, one, packed);
+    expect(hits).toBeGreaterThan(spread.length / 4);
+    expect(hits).toBeLessThan((3 * spread.length) / 4);
+    spread.forEach((b, i) => {
+      const want = intersectRay(b, one);
+      expect(t[i]).toBe(Math.fround(want));
+      expect(intersectRayInverse(b, one.origin, oneInv, one.tMax)).toBe(want);
+      expect(tOne.intersectsBox(tSpread[i])).toBe(want !== Infinity);
+    });
+  });
+  it('the input-read floor reads the values the slab test reads', () => {
+    const box = { min: Float32Array.of(1, 2, 3), max: Float32Array.of(4, 5, 6) };
+    const ray = { origin: Float32Array.of(7, 8, 9), direction: Float32Array.of(10, 11, 12), tMax: 13 };
+    expect(readRayBoxInputs(box, ray)).toBe(91);
   });
 });
 

@@ -101,6 +101,26 @@ describe('ray/box intersection against the exact oracle', { timeout: 30_000 }, (
     report({ module: 'aabb', fn: 'intersectRay', inputs: `${N} grazing rays (edges/corners/faces + random)`, metric: 'exact hits reported as misses', worst: ours, samples: exactHits, bound: 0, peer: { name: 'three.js 0.187 Ray.intersectsBox', worst: threeMisses, note: `miss rate ${(threeMisses / exactHits * 100).toFixed(3)} % of exact hits` } });
   });
 
+  it('intersectRayInverse with the reciprocal stored as float32 is no longer conservative (why it takes doubles)', () => {
+    const inv = new Float64Array(3), f32 = new Float32Array(3);
+    let misses = 0, hits = 0;
+    for (let i = 0; i < N; i++) {
+      if (!exacts[i].hit) continue;
+      hits++;
+      const c = cases[i];
+      f32.set(inverseDirection(inv, c.ray));
+      // the misuse the type refuses, done by hand: 1/d rounded to float32
+      if (intersectRayInverse(c.box, c.ray.origin, Array.from(f32), c.ray.tMax) === Infinity) misses++;
+    }
+    // @ts-expect-error a Float32Array is refused as the reciprocal direction
+    intersectRayInverse(cases[0].box, cases[0].ray.origin, f32, 1);
+    // @ts-expect-error and as inverseDirection's output
+    inverseDirection(f32, cases[0].ray);
+    // a float32 reciprocal is off by up to 2^-24 relative, far beyond the 6.7e-16 pad
+    expect(misses).toBeGreaterThan(0);
+    report({ module: 'aabb', fn: 'intersectRayInverse', inputs: `${N} grazing rays, 1/d stored in a Float32Array (misuse)`, metric: 'exact hits reported as misses', worst: misses, samples: hits, note: 'with 1/d in a Float64Array or number[] it equals intersectRay bit for bit (0 misses)' });
+  });
+
   it('intersectRayInverse gives intersectRay bit for bit', () => {
     const inv = new Float64Array(3);
     for (let i = 0; i < 20000; i++) {
