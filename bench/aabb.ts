@@ -8,7 +8,7 @@
 import { do_not_optimize } from 'mitata';
 import * as THREE from 'three';
 import * as ra from '../src/aabb.js';
-import { inverseDirection } from '../src/ray.js';
+import { Ray as RayClass, inverseDirection } from '../src/ray.js';
 import { intersectRayBoxes } from '../src/batch.js';
 import { Rng } from '../test/oracle/rng.js';
 import { ulpF32 } from '../test/oracle/ulp.js';
@@ -77,6 +77,47 @@ export function slabUnpadded(box: Box, ray: Ray): number {
 export function readRayBoxInputs(box: Box, ray: Ray): number {
   const o = ray.origin, d = ray.direction, lo = box.min, hi = box.max;
   return o[0] + o[1] + o[2] + d[0] + d[1] + d[2] + lo[0] + lo[1] + lo[2] + hi[0] + hi[1] + hi[2] + ray.tMax;
+}
+
+/**
+ * raymath's slab test (the same comparisons, pad and NaN checks as `intersectRay`) on the classes'
+ * single arrays: `AABB.data` (min, max) and `Ray.data` (origin, direction, tMax), two arrays in
+ * place of four. What the fewest typed arrays could buy; not an API. Its body is intersectRay's
+ * with the reads changed, on purpose (a shared helper would change what is timed);
+ * test/bench.test.ts checks that the two agree bit for bit.
+ */
+export function slabOnData(b: Float32Array, r: Float32Array): number {
+  const ox = r[0], oy = r[1], oz = r[2], ix = 1 / r[3], iy = 1 / r[4], iz = 1 / r[5];
+  const l0 = b[0], l1 = b[1], l2 = b[2], h0 = b[3], h1 = b[4], h2 = b[5];
+  let n = h0, f = l0;
+  if (ix >= 0) { n = l0; f = h0; }
+  let t0 = (n - ox) * ix, t1 = (f - ox) * ix * 1.0000000000000007;
+  t0 = t0 > 0 ? t0 : 0;
+  const tMax = r[6];
+  t1 = t1 < tMax ? t1 : tMax;
+  n = h1; f = l1;
+  if (iy >= 0) { n = l1; f = h1; }
+  let tn = (n - oy) * iy, tf = (f - oy) * iy * 1.0000000000000007;
+  t0 = tn > t0 ? tn : t0;
+  t1 = tf < t1 ? tf : t1;
+  if (t0 > t1) return Infinity;
+  n = h2; f = l2;
+  if (iz >= 0) { n = l2; f = h2; }
+  tn = (n - oz) * iz;
+  tf = (f - oz) * iz * 1.0000000000000007;
+  t0 = tn > t0 ? tn : t0;
+  t1 = tf < t1 ? tf : t1;
+  return t0 <= t1 && ix === ix && iy === iy && iz === iz && ox === ox && oy === oy && oz === oz ? t0 : Infinity;
+}
+
+/** {@link slabOnData} reached through raymath's classes: `box.data` and `ray.data` loaded per call. */
+export function slabViaClassData(box: ra.AABB, ray: RayClass): number {
+  return slabOnData(box.data, ray.data);
+}
+
+/** The floor on the classes' single arrays: read `AABB.data[0..5]` and `Ray.data[0..6]`. */
+export function readDataInputs(b: Float32Array, r: Float32Array): number {
+  return r[0] + r[1] + r[2] + r[3] + r[4] + r[5] + r[6] + b[0] + b[1] + b[2] + b[3] + b[4] + b[5];
 }
 
 /** The same floor on three's storage (doubles in object fields). */
@@ -150,6 +191,8 @@ function speed(): SpeedCase[] {
   }
   const out: Box = { min: new Float32Array(3), max: new Float32Array(3) };
   const tOut = new THREE.Box3();
+  const cB = boxes.map((b) => new ra.AABB(b.min, b.max)), cR = rays.map((r) => new RayClass(r.origin, r.direction, r.tMax));
+  const boxData = cB.map((b) => b.data), rayData = cR.map((r) => r.data);
   const { one, oneInv, packed, spread, tSpread, tOne } = oneRayScene(rng);
   const tOut64 = new Float32Array(POOL);
   const hits64 = intersectRayBoxes(tOut64, one, packed), threeHits64 = tSpread.filter((b: unknown) => tOne.intersectsBox(b)).length;
@@ -164,6 +207,9 @@ function speed(): SpeedCase[] {
     { op: 'aabb.intersectRay', method: 'Ray.intersectsBox', lib: 'three', calls: POOL, fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += tRay[i].intersectsBox(tBox[i]) ? 1 : 0; do_not_optimize(s); } },
     { op: 'aabb.intersectRay', method: 'read the inputs only (Float32Array)', lib: 'bench', calls: POOL, note: 'floor: no slab arithmetic', fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += readRayBoxInputs(boxes[i], rays[i]); do_not_optimize(s); } },
     { op: 'aabb.intersectRay', method: 'read the inputs only (three objects)', lib: 'bench', calls: POOL, note: 'floor: no slab arithmetic', fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += readThreeRayBoxInputs(tBox[i], tRay[i]); do_not_optimize(s); } },
+    { op: 'aabb.intersectRay', method: 'slab test on two bare arrays', lib: 'bench', calls: POOL, note: 'AABB.data and Ray.data given directly: two arrays in place of four', fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += slabOnData(boxData[i], rayData[i]); do_not_optimize(s); } },
+    { op: 'aabb.intersectRay', method: 'read two bare arrays only', lib: 'bench', calls: POOL, note: 'floor: no slab arithmetic', fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += readDataInputs(boxData[i], rayData[i]); do_not_optimize(s); } },
+    { op: 'aabb.intersectRay', method: 'slab test via box.data/ray.data', lib: 'bench', calls: POOL, note: 'the same, reached through AABB and Ray objects', fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += slabViaClassData(cB[i], cR[i]); do_not_optimize(s); } },
     { op: 'aabb.ray×64 boxes', method: 'batch.intersectRayBoxes', lib: 'raymath', calls: POOL, note: `boxes packed in one Float32Array; ${hits64} of ${POOL} hit`, fn: () => { do_not_optimize(intersectRayBoxes(tOut64, one, packed)); do_not_optimize(tOut64); } },
     { op: 'aabb.ray×64 boxes', method: 'intersectRayInverse loop', lib: 'raymath', calls: POOL, note: '1/d once', fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += ra.intersectRayInverse(spread[i], one.origin, oneInv, one.tMax); do_not_optimize(s); } },
     { op: 'aabb.ray×64 boxes', method: 'intersectRay loop', lib: 'raymath', calls: POOL, fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += ra.intersectRay(spread[i], one); do_not_optimize(s); } },

@@ -10,8 +10,10 @@ import { basisFamily, basisRegimes } from '../bench/basis.js';
 import { normalFamily } from '../bench/normal.js';
 import { mat4Family } from '../bench/mat4.js';
 import { quatFamily, interpError } from '../bench/quat.js';
-import { aabbFamily, oneRayScene, readRayBoxInputs } from '../bench/aabb.js';
-import { intersectRay, intersectRayInverse } from '../src/aabb.js';
+import { aabbFamily, oneRayScene, readRayBoxInputs, slabOnData } from '../bench/aabb.js';
+import { AABB, intersectRay, intersectRayInverse } from '../src/aabb.js';
+import { Ray } from '../src/ray.js';
+import { grazingCases } from './oracle/raybox.js';
 import { intersectRayBoxes } from '../src/batch.js';
 import { obbFamily } from '../bench/obb.js';
 import { slerpRef } from './oracle/quat.js';
@@ -116,6 +118,12 @@ describe('the timed ray–box cases compare like with like', () => {
       expect(intersectRayInverse(b, one.origin, oneInv, one.tMax)).toBe(want);
       expect(tOne.intersectsBox(tSpread[i])).toBe(want !== Infinity);
     });
+  });
+  it('the slab test on AABB.data/Ray.data is intersectRay on the same values, bit for bit', () => {
+    for (const c of grazingCases(8, 5000)) {
+      const box = new AABB(c.box.min, c.box.max), ray = new Ray(c.ray.origin, c.ray.direction, c.ray.tMax);
+      expect(slabOnData(box.data, ray.data)).toBe(intersectRay(box, ray));
+    }
   });
   it('the input-read floor reads the values the slab test reads', () => {
     const box = { min: Float32Array.of(1, 2, 3), max: Float32Array.of(4, 5, 6) };
