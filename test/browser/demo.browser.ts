@@ -5,9 +5,9 @@
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { execFileSync } from 'node:child_process';
-import { existsSync, mkdtempSync, rmSync } from 'node:fs';
+import { existsSync, mkdirSync, mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join } from 'node:path';
+import { dirname, join } from 'node:path';
 import { chromium, type BrowserContext, type Page } from 'playwright-core';
 import { buildDemo, findRoot, serveDocs, type DocsServer } from '../../docs/demo/build.js';
 import { HEIGHT, WIDTH, createScene, frameAt, pick, project } from '../../docs/demo/scene.js';
@@ -163,8 +163,12 @@ describe('demo page in Chromium', () => {
     expect(problems).toEqual([]);
   });
 
-  it('saves a screenshot to docs/demo/screenshot.png', async () => {
-    const file = join(root, 'docs', 'demo', 'screenshot.png');
+  // to dist/ by default, so a test run leaves the tree clean; RAYMATH_SCREENSHOT=docs replaces the
+  // committed docs/demo/screenshot.png that the README shows
+  const shot = process.env.RAYMATH_SCREENSHOT === 'docs' ? join(root, 'docs', 'demo', 'screenshot.png') : join(root, 'dist', 'demo', 'screenshot.png');
+  it(`saves a screenshot to ${process.env.RAYMATH_SCREENSHOT === 'docs' ? 'docs' : 'dist'}/demo/screenshot.png`, async () => {
+    const file = shot;
+    mkdirSync(dirname(file), { recursive: true });
     rmSync(file, { force: true });
     await page.screenshot({ path: file, fullPage: true });
     expect(existsSync(file)).toBe(true);
