@@ -69,6 +69,11 @@ export interface TimingOptions {
   minSamples: number;
   /** progress line printer */
   log: (line: string) => void;
+  /**
+   * The per-measurement timer, median time of one call of `fn` in ns; mitata's `measure` when
+   * absent (tests give a scripted one to check the bookkeeping without timing anything).
+   */
+  timeOne?: (fn: () => void) => Promise<number>;
 }
 
 export function median(xs: readonly number[]): number {
@@ -90,6 +95,8 @@ export function caseKey(c: { op: string; lib: Lib; method?: string }): string {
 export async function timeCases(cases: readonly SpeedCase[], opts: TimingOptions): Promise<CaseResult[]> {
   const perCase: number[][] = cases.map(() => []);
   const remeasured: boolean[] = cases.map(() => false);
+  // gc: false — without --expose-gc mitata would allocate 1 GB before each measurement to force one
+  const timeOne = opts.timeOne ?? (async (fn: () => void) => (await measure(fn, { min_cpu_time: opts.minCpuMs * 1e6, min_samples: opts.minSamples, batch_samples: 256, gc: false })).p50);
   const ops = [...new Set(cases.map((c) => c.op))];
   const total = cases.length * opts.runs;
   let done = 0;
@@ -111,9 +118,7 @@ export async function timeCases(cases: readonly SpeedCase[], opts: TimingOptions
         for (let j = 0; j < idx.length; j++) {
           const k = idx[(j + r) % idx.length];
           const c = cases[k];
-          // gc: false — without --expose-gc mitata would allocate 1 GB before each measurement to force one
-          const stats = await measure(c.fn, { min_cpu_time: opts.minCpuMs * 1e6, min_samples: opts.minSamples, batch_samples: 256, gc: false });
-          perCase[k].push(stats.p50 / c.calls);
+          perCase[k].push((await timeOne(c.fn)) / c.calls);
           if (attempt === 0) done++;
         }
       }
@@ -123,7 +128,7 @@ export async function timeCases(cases: readonly SpeedCase[], opts: TimingOptions
     }
     const el = (Date.now() - t0) / 1000;
     const ref = idx.find((k) => cases[k].lib === 'raymath') ?? idx[0];
-    opts.log(`  [${done}/${total}] ${op}: ${idx.length} cases × ${opts.runs} runs${again ? ' (measured twice: the first runs spread > ${REMEASURE_SPREAD * 100} %)' : ''}, raymath ${median(perCase[ref]).toFixed(2)} ns  (${el.toFixed(0)} s elapsed, ~${((el / done) * (total - done)).toFixed(0)} s left)`);
+    opts.log(`  [${done}/${total}] ${op}: ${idx.length} cases × ${opts.runs} runs${again ? ` (measured twice: the first runs spread > ${REMEASURE_SPREAD * 100} %)` : ''}, raymath ${median(perCase[ref]).toFixed(2)} ns  (${el.toFixed(0)} s elapsed, ~${((el / done) * (total - done)).toFixed(0)} s left)`);
   }
   return cases.map((c, k) => {
     const runs = perCase[k];
