@@ -6,6 +6,7 @@
  * Free functions take structural types ({@link AABBLike}), so plain `{ min: [..], max: [..] }`
  * objects work; the {@link AABB} class (last in this file) holds one `Float32Array` of 6.
  */
+import { boundCorners, boundUnbounded } from './boxbound.js';
 import { checkNumbers } from './scalar.js';
 import type { NumArray, ReadonlyNumArray } from './scalar.js';
 import type { RayLike } from './ray.js';
@@ -220,7 +221,10 @@ export function transform<T extends MutableAABBLike>(out: T, box: AABBLike, m: R
   if (x0 > x1 || y0 > y1 || z0 > z1) return makeEmpty(out);
   const affine = m[3] === 0 && m[7] === 0 && m[11] === 0 && m[15] === 1;
   // an infinite side (e.g. a box an earlier projective transform made unbounded) would give 0·∞ = NaN below
-  if (!(x1 - x0 + (y1 - y0) + (z1 - z0) < Infinity)) return transformUnbounded(out, x0, y0, z0, x1, y1, z1, m, affine);
+  if (!(x1 - x0 + (y1 - y0) + (z1 - z0) < Infinity)) {
+    boundUnbounded(out.min, 0, out.max, 0, x0, y0, z0, x1, y1, z1, m, affine);
+    return out;
+  }
   const m0 = m[0], m1 = m[1], m2 = m[2], m4 = m[4], m5 = m[5], m6 = m[6];
   const m8 = m[8], m9 = m[9], m10 = m[10], m12 = m[12], m13 = m[13], m14 = m[14];
   if (affine) {
@@ -250,66 +254,7 @@ export function transform<T extends MutableAABBLike>(out: T, box: AABBLike, m: R
     out.max[0] = fx + m12; out.max[1] = fy + m13; out.max[2] = fz + m14;
     return out;
   }
-  return transformProjective(out, x0, y0, z0, x1, y1, z1, m);
-}
-
-/**
- * {@link transform} of a box with an infinite side: for an affine `m`, Arvo's sums with the terms of
- * zero matrix entries left out (a zero entry ignores that axis, however long); for a projective
- * `m`, the infinite box. (`raymath/batch` has the same rule for packed boxes.)
- */
-function transformUnbounded<T extends MutableAABBLike>(
-  out: T, x0: number, y0: number, z0: number, x1: number, y1: number, z1: number, m: ReadonlyNumArray, affine: boolean,
-): T {
-  for (let r = 0; r < 3; r++) {
-    let lo = -Infinity, hi = Infinity;
-    if (affine) {
-      lo = 0; hi = 0;
-      for (let c = 0; c < 3; c++) {
-        const k = m[4 * c + r];
-        if (k === 0) continue;
-        const a = k * (c === 0 ? x0 : c === 1 ? y0 : z0), b = k * (c === 0 ? x1 : c === 1 ? y1 : z1);
-        lo += a < b ? a : b;
-        hi += a < b ? b : a;
-      }
-      lo += m[12 + r];
-      hi += m[12 + r];
-    }
-    out.min[r] = lo;
-    out.max[r] = hi;
-  }
-  return out;
-}
-
-/** The eight-corner path of {@link transform}, for matrices whose last row is not `0 0 0 1`. */
-function transformProjective<T extends MutableAABBLike>(
-  out: T, x0: number, y0: number, z0: number, x1: number, y1: number, z1: number, m: ReadonlyNumArray,
-): T {
-  const m0 = m[0], m1 = m[1], m2 = m[2], m3 = m[3], m4 = m[4], m5 = m[5], m6 = m[6], m7 = m[7];
-  const m8 = m[8], m9 = m[9], m10 = m[10], m11 = m[11], m12 = m[12], m13 = m[13], m14 = m[14], m15 = m[15];
-  let nx = Infinity, ny = Infinity, nz = Infinity, fx = -Infinity, fy = -Infinity, fz = -Infinity;
-  let wLo = Infinity, wHi = -Infinity;
-  for (let i = 0; i < 8; i++) {
-    const x = i & 1 ? x1 : x0, y = i & 2 ? y1 : y0, z = i & 4 ? z1 : z0;
-    const w = m3 * x + m7 * y + m11 * z + m15;
-    if (w < wLo) wLo = w;
-    if (w > wHi) wHi = w;
-    const px = (m0 * x + m4 * y + m8 * z + m12) / w;
-    const py = (m1 * x + m5 * y + m9 * z + m13) / w;
-    const pz = (m2 * x + m6 * y + m10 * z + m14) / w;
-    if (px < nx) nx = px;
-    if (px > fx) fx = px;
-    if (py < ny) ny = py;
-    if (py > fy) fy = py;
-    if (pz < nz) nz = pz;
-    if (pz > fz) fz = pz;
-  }
-  if (!(wLo > 0 || wHi < 0)) {
-    nx = ny = nz = -Infinity;
-    fx = fy = fz = Infinity;
-  }
-  out.min[0] = nx; out.min[1] = ny; out.min[2] = nz;
-  out.max[0] = fx; out.max[1] = fy; out.max[2] = fz;
+  boundCorners(out.min, 0, out.max, 0, x0, y0, z0, x1, y1, z1, m);
   return out;
 }
 

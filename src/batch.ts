@@ -13,6 +13,7 @@
 import type { NumArray, ReadonlyNumArray } from './scalar.js';
 import type { RayLike } from './ray.js';
 import { RAY_FAR_PAD } from './aabb.js';
+import { boundCorners, boundUnbounded } from './boxbound.js';
 
 /**
  * Points `p` mapped by `m` with the divide by `w` (as `vec3.transformPoint`): `out_i = (M·(p_i, 1)).xyz / w`.
@@ -119,7 +120,7 @@ export function transformBoxes<T extends NumArray>(out: T, boxes: ReadonlyNumArr
       continue;
     }
     if (!(x1 - x0 + (y1 - y0) + (z1 - z0) < Infinity)) {
-      writeUnboundedAffine(out, i, x0, y0, z0, x1, y1, z1, m);
+      boundUnbounded(out, i, out, i + 3, x0, y0, z0, x1, y1, z1, m, true);
       continue;
     }
     let a: number, b: number;
@@ -147,55 +148,17 @@ export function transformBoxes<T extends NumArray>(out: T, boxes: ReadonlyNumArr
   return out;
 }
 
-/** `aabb.transform`'s rule for a box with an infinite side under an affine `m`: terms of zero entries left out. */
-function writeUnboundedAffine(out: NumArray, i: number, x0: number, y0: number, z0: number, x1: number, y1: number, z1: number, m: ReadonlyNumArray): void {
-  for (let r = 0; r < 3; r++) {
-    let lo = 0, hi = 0;
-    for (let c = 0; c < 3; c++) {
-      const k = m[4 * c + r];
-      if (k === 0) continue;
-      const a = k * (c === 0 ? x0 : c === 1 ? y0 : z0), b = k * (c === 0 ? x1 : c === 1 ? y1 : z1);
-      lo += a < b ? a : b;
-      hi += a < b ? b : a;
-    }
-    out[i + r] = lo + m[12 + r];
-    out[i + 3 + r] = hi + m[12 + r];
-  }
-}
-
 function transformBoxesProjective<T extends NumArray>(out: T, boxes: ReadonlyNumArray, m: ReadonlyNumArray, n: number): T {
-  const m0 = m[0], m1 = m[1], m2 = m[2], m3 = m[3], m4 = m[4], m5 = m[5], m6 = m[6], m7 = m[7];
-  const m8 = m[8], m9 = m[9], m10 = m[10], m11 = m[11], m12 = m[12], m13 = m[13], m14 = m[14], m15 = m[15];
   for (let i = 0; i < n; i += 6) {
     const x0 = boxes[i], y0 = boxes[i + 1], z0 = boxes[i + 2], x1 = boxes[i + 3], y1 = boxes[i + 4], z1 = boxes[i + 5];
-    let nx = Infinity, ny = Infinity, nz = Infinity, fx = -Infinity, fy = -Infinity, fz = -Infinity;
-    if (!(x0 > x1 || y0 > y1 || z0 > z1) && !(x1 - x0 + (y1 - y0) + (z1 - z0) < Infinity)) {
-      nx = ny = nz = -Infinity;
-      fx = fy = fz = Infinity;
-    } else if (!(x0 > x1 || y0 > y1 || z0 > z1)) {
-      let wLo = Infinity, wHi = -Infinity;
-      for (let k = 0; k < 8; k++) {
-        const x = k & 1 ? x1 : x0, y = k & 2 ? y1 : y0, z = k & 4 ? z1 : z0;
-        const w = m3 * x + m7 * y + m11 * z + m15;
-        if (w < wLo) wLo = w;
-        if (w > wHi) wHi = w;
-        const px = (m0 * x + m4 * y + m8 * z + m12) / w;
-        const py = (m1 * x + m5 * y + m9 * z + m13) / w;
-        const pz = (m2 * x + m6 * y + m10 * z + m14) / w;
-        if (px < nx) nx = px;
-        if (px > fx) fx = px;
-        if (py < ny) ny = py;
-        if (py > fy) fy = py;
-        if (pz < nz) nz = pz;
-        if (pz > fz) fz = pz;
-      }
-      if (!(wLo > 0 || wHi < 0)) {
-        nx = ny = nz = -Infinity;
-        fx = fy = fz = Infinity;
-      }
+    if (x0 > x1 || y0 > y1 || z0 > z1) {
+      out[i] = Infinity; out[i + 1] = Infinity; out[i + 2] = Infinity;
+      out[i + 3] = -Infinity; out[i + 4] = -Infinity; out[i + 5] = -Infinity;
+    } else if (!(x1 - x0 + (y1 - y0) + (z1 - z0) < Infinity)) {
+      boundUnbounded(out, i, out, i + 3, x0, y0, z0, x1, y1, z1, m, false);
+    } else {
+      boundCorners(out, i, out, i + 3, x0, y0, z0, x1, y1, z1, m);
     }
-    out[i] = nx; out[i + 1] = ny; out[i + 2] = nz;
-    out[i + 3] = fx; out[i + 4] = fy; out[i + 5] = fz;
   }
   return out;
 }
