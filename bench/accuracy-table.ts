@@ -26,7 +26,7 @@ export function accuracyMarkdown(records: readonly AccuracyRecord[]): string {
   const modules = [...new Set(records.map((r) => r.module))].sort();
   for (const m of modules) {
     out.push(`## ${m}`, '', '| function | inputs | metric | worst | bound | samples | peer (worst) | note |', '| --- | --- | --- | --- | --- | --- | --- | --- |');
-    const rows = records.filter((r) => r.module === m).sort((a, b) => (a.fn + a.inputs).localeCompare(b.fn + b.inputs));
+    const rows = records.filter((r) => r.module === m).sort((a, b) => (a.fn + a.inputs).localeCompare(b.fn + b.inputs) || (a.peer?.name ?? '').localeCompare(b.peer?.name ?? '') || a.metric.localeCompare(b.metric) || a.worst - b.worst);
     for (const r of rows) {
       const peer = r.peer ? `${r.peer.name}: ${num(r.peer.worst)}${r.peer.note ? ` (${r.peer.note})` : ''}` : '';
       out.push(`| ${cellText(r.fn)} | ${cellText(r.inputs)} | ${cellText(r.metric)} | ${num(r.worst)} | ${num(r.bound)} | ${r.samples} | ${cellText(peer)} | ${cellText(r.note ?? '')} |`);
