@@ -89,6 +89,18 @@ function float32Class(): Float32ArrayConstructor {
 export const Float32Class: Float32ArrayConstructor = /*@__PURE__*/ float32Class();
 
 /**
+ * A base class whose instances Node's `util.inspect` prints as `text.call(instance)`. For the
+ * classes that are not typed arrays (`Ray`, `AABB`, …): made by a pure call so that a bundle drops
+ * such a class when nothing uses it, which a computed `[INSPECT]` method key would prevent (and with
+ * the class, every function its methods call).
+ */
+export function inspectable<T>(text: (this: T) => string): new () => object {
+  class Inspectable {}
+  Object.defineProperty(Inspectable.prototype, INSPECT, { value: text, writable: true, configurable: true });
+  return Inspectable;
+}
+
+/**
  * The JSON form of `n` numbers of `a`: an array of numbers in which the entries JSON cannot hold
  * (it writes `Infinity` and `NaN` as `null`, `-0` as `0`) are the strings `"Infinity"`,
  * `"-Infinity"`, `"-0"` and `"NaN"`. {@link fromJSONNumbers} reads it back bit for bit (for float32

@@ -7,7 +7,7 @@
  * objects work; the {@link AABB} class (last in this file) holds one `Float32Array` of 6.
  */
 import { AFFINE_SUM_ERROR, FLOAT32_MAX, FLOAT32_TINY, FLOAT32_WIDEN, boundCorners, boundUnbounded } from './boxbound.js';
-import { checkNumbers, formatTuple, fromJSONNumbers, INSPECT, jsonObject, toJSONNumbers, type JSONNumber } from '../core/scalar.js';
+import { checkNumbers, formatTuple, fromJSONNumbers, inspectable, jsonObject, toJSONNumbers, type JSONNumber } from '../core/scalar.js';
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import type { RayLike } from './ray.js';
 import { Vec3 } from '../core/vec3.js';
@@ -438,6 +438,11 @@ function checkPointList(points: unknown, where: string): void {
   }
 }
 
+/** `AABB { min: Vec3(…), max: Vec3(…) }` in Node's `util.inspect` and `console.log`. */
+function inspectAABB(this: AABB): string {
+  return `AABB { min: ${formatTuple('Vec3', this.data, 0, 3)}, max: ${formatTuple('Vec3', this.data, 3, 3)} }`;
+}
+
 /**
  * An axis-aligned box stored in one `Float32Array` of 6 (`min` then `max`); `box.min` and
  * `box.max` are {@link Vec3} views of it. `new AABB()` is empty (`min = +Infinity`,
@@ -446,7 +451,7 @@ function checkPointList(points: unknown, where: string): void {
  * Methods forward to the free functions above and mutate `this`. `toJSON`/`fromJSON` round-trip
  * bit for bit (±Infinity and −0 included); Node's `util.inspect` shows `AABB { min: Vec3(…), max: Vec3(…) }`.
  */
-export class AABB {
+export class AABB extends /*@__PURE__*/ inspectable<AABB>(inspectAABB) {
   /** The six stored floats: `min.x, min.y, min.z, max.x, max.y, max.z`. */
   readonly data: Float32Array;
   /** The minimum corner (a view of `data[0..2]`). */
@@ -459,6 +464,7 @@ export class AABB {
    * @param max the maximum corner
    */
   constructor(min?: Iterable<number> | ReadonlyNumArray, max?: Iterable<number> | ReadonlyNumArray) {
+    super();
     const data = new Float32Array(6);
     this.data = data;
     this.min = Vec3.view(data.buffer, 0);
@@ -493,11 +499,6 @@ export class AABB {
   /** `{ min: [x, y, z], max: [x, y, z] }`, with ±Infinity and −0 as strings (JSON cannot carry them). */
   toJSON(): { min: JSONNumber[]; max: JSONNumber[] } {
     return { min: toJSONNumbers(this.data, 3), max: toJSONNumbers(this.data.subarray(3, 6), 3) };
-  }
-
-  /** `AABB { min: Vec3(…), max: Vec3(…) }` in Node's `util.inspect` and `console.log`. */
-  [INSPECT](): string {
-    return `AABB { min: ${formatTuple('Vec3', this.data, 0, 3)}, max: ${formatTuple('Vec3', this.data, 3, 3)} }`;
   }
 
   /** A copy of this box. */

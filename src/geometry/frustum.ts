@@ -22,7 +22,7 @@
  * (last in this file) holds one `Float32Array(24)`.
  */
 import type { DepthConvention } from '../core/mat4.js';
-import { checkNumbers, fromJSONNumber, INSPECT, toJSONNumbers } from '../core/scalar.js';
+import { checkNumbers, fromJSONNumber, inspectable, toJSONNumbers } from '../core/scalar.js';
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import type { AABBLike } from './aabb.js';
 import type { OBBLike } from './obb.js';
@@ -304,12 +304,18 @@ export interface FrustumJSON {
 
 const PLANE_NAMES = ['left', 'right', 'bottom', 'top', 'near', 'far'] as const;
 
+/** `Frustum { left: [a, b, c, d], … }` in Node's `util.inspect` and `console.log`. */
+function inspectFrustum(this: Frustum): string {
+  const parts = PLANE_NAMES.map((name, i) => `${name}: [${Array.from(this.planes[i]).join(', ')}]`);
+  return `Frustum { ${parts.join(', ')} }`;
+}
+
 /**
  * A frustum stored in one `Float32Array(24)`; `planes` holds six `Float32Array(4)` views of it (left,
  * right, bottom, top, near, far). With no arguments every plane is `[0, 0, 0, 1]` (nothing culled).
  * Methods forward to the free functions above.
  */
-export class Frustum {
+export class Frustum extends /*@__PURE__*/ inspectable<Frustum>(inspectFrustum) {
   /** The 24 stored floats: six planes `[nx, ny, nz, d]`. */
   readonly data: Float32Array;
   /** The six planes, views of `data` (left, right, bottom, top, near, far). */
@@ -317,6 +323,7 @@ export class Frustum {
 
   /** `planes`: 24 numbers (six planes packed), copied as given; omitted, nothing is culled. */
   constructor(planes?: ReadonlyNumArray | Iterable<number>) {
+    super();
     const data = new Float32Array(24);
     this.data = data;
     const views: Float32Array[] = [];
@@ -383,10 +390,5 @@ export class Frustum {
   /** False only when `box` is provably outside (see {@link intersectsOBB}). */
   intersectsOBB(box: OBBLike): boolean {
     return intersectsOBB(this, box);
-  }
-
-  [INSPECT](): string {
-    const parts = PLANE_NAMES.map((name, i) => `${name}: [${Array.from(this.planes[i]).join(', ')}]`);
-    return `Frustum { ${parts.join(', ')} }`;
   }
 }

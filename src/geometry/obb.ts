@@ -13,7 +13,7 @@
  * nothing, is missed by every ray, and its {@link corners} (it has none) are all written as its
  * centre, never NaN.
  */
-import { checkNumbers, formatMatrix, formatTuple, fromJSONNumbers, INSPECT, jsonObject, toJSONNumbers, type JSONNumber } from '../core/scalar.js';
+import { checkNumbers, formatMatrix, formatTuple, fromJSONNumbers, inspectable, jsonObject, toJSONNumbers, type JSONNumber } from '../core/scalar.js';
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import type { AABBLike } from './aabb.js';
 import type { RayLike } from './ray.js';
@@ -680,6 +680,12 @@ function checkBox(box: unknown, where: string): void {
   checkNumbers(b.max, 3, where, 'box.max', true);
 }
 
+/** `OBB { center: Vec3(…), halfExtents: Vec3(…), rotation: Mat3(…) }` in Node's `util.inspect`. */
+function inspectOBB(this: OBB): string {
+  const d = this.data;
+  return `OBB { center: ${formatTuple('Vec3', d, 0, 3)}, halfExtents: ${formatTuple('Vec3', d, 3, 3)}, rotation: ${formatMatrix('Mat3', d.subarray(6, 15), 3, 3)} }`;
+}
+
 /**
  * An oriented box stored in one `Float32Array` of 15: centre (3), half extents (3), rotation (9,
  * column-major, columns are the unit axes). `obb.center` and `obb.halfExtents` are {@link Vec3}
@@ -691,7 +697,7 @@ function checkBox(box: unknown, where: string): void {
  * round-trip bit for bit (the empty box's −Infinity and −0 included); Node's `util.inspect` shows
  * `OBB { center: Vec3(…), halfExtents: Vec3(…), rotation: Mat3(…) }`.
  */
-export class OBB {
+export class OBB extends /*@__PURE__*/ inspectable<OBB>(inspectOBB) {
   /** The fifteen stored floats: `center.xyz, halfExtents.xyz, rotation[0..8]`. */
   readonly data: Float32Array;
   /** The centre (a view of `data[0..2]`). */
@@ -707,6 +713,7 @@ export class OBB {
    * @param rotation column-major 3×3 whose columns are the unit axes (9 finite numbers; default identity)
    */
   constructor(center?: Iterable<number> | ReadonlyNumArray, halfExtents?: Iterable<number> | ReadonlyNumArray, rotation?: Iterable<number> | ReadonlyNumArray) {
+    super();
     const data = new Float32Array(15);
     this.data = data;
     this.center = Vec3.view(data.buffer, 0);
@@ -763,12 +770,6 @@ export class OBB {
   toJSON(): { center: JSONNumber[]; halfExtents: JSONNumber[]; rotation: JSONNumber[] } {
     const d = this.data;
     return { center: toJSONNumbers(d, 3), halfExtents: toJSONNumbers(d.subarray(3, 6), 3), rotation: toJSONNumbers(d.subarray(6, 15), 9) };
-  }
-
-  /** `OBB { center: Vec3(…), halfExtents: Vec3(…), rotation: Mat3(…) }` in Node's `util.inspect`. */
-  [INSPECT](): string {
-    const d = this.data;
-    return `OBB { center: ${formatTuple('Vec3', d, 0, 3)}, halfExtents: ${formatTuple('Vec3', d, 3, 3)}, rotation: ${formatMatrix('Mat3', d.subarray(6, 15), 3, 3)} }`;
   }
 
   /** A copy of this box. */

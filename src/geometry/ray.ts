@@ -6,7 +6,7 @@
  * Matrices are 4×4 column-major with the translation in `m[12..14]`.
  */
 import type { DepthConvention } from '../core/mat4.js';
-import { checkNumbers, formatNumber, formatTuple, fromJSONNumber, fromJSONNumbers, INSPECT, jsonObject, toJSONNumber, toJSONNumbers, type JSONNumber } from '../core/scalar.js';
+import { checkNumbers, formatNumber, formatTuple, fromJSONNumber, fromJSONNumbers, inspectable, jsonObject, toJSONNumber, toJSONNumbers, type JSONNumber } from '../core/scalar.js';
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import { Vec3, divideByW } from '../core/vec3.js';
 
@@ -334,6 +334,12 @@ export function fromNDC<T extends MutableRayLike>(out: T, x: number, y: number, 
   return out;
 }
 
+/** `Ray { origin: Vec3(…), direction: Vec3(…), tMax: … }` in Node's `util.inspect` and `console.log`. */
+function inspectRay(this: Ray): string {
+  const d = this.data;
+  return `Ray { origin: ${formatTuple('Vec3', d, 0, 3)}, direction: ${formatTuple('Vec3', d, 3, 3)}, tMax: ${formatNumber(d[6])} }`;
+}
+
 /**
  * A ray stored in one `Float32Array` of 7: origin (3), direction (3), tMax. `ray.origin` and
  * `ray.direction` are {@link Vec3} views of it; `ray.tMax` reads and writes the 7th float.
@@ -344,7 +350,7 @@ export function fromNDC<T extends MutableRayLike>(out: T, x: number, y: number, 
  * `toJSON`/`fromJSON` round-trip bit for bit (`tMax = Infinity` and −0 included); Node's
  * `util.inspect` shows `Ray { origin: Vec3(…), direction: Vec3(…), tMax: … }`.
  */
-export class Ray {
+export class Ray extends /*@__PURE__*/ inspectable<Ray>(inspectRay) {
   /** The seven stored floats: `origin.xyz, direction.xyz, tMax`. */
   readonly data: Float32Array;
   /** The origin (a view of `data[0..2]`). */
@@ -358,6 +364,7 @@ export class Ray {
    * @param tMax the largest parameter the ray reaches (not NaN; default Infinity)
    */
   constructor(origin?: Iterable<number> | ReadonlyNumArray, direction?: Iterable<number> | ReadonlyNumArray, tMax: number = Infinity) {
+    super();
     const data = new Float32Array(7);
     this.data = data;
     this.origin = Vec3.view(data.buffer, 0);
@@ -391,12 +398,6 @@ export class Ray {
   toJSON(): { origin: JSONNumber[]; direction: JSONNumber[]; tMax: JSONNumber } {
     const d = this.data;
     return { origin: toJSONNumbers(d, 3), direction: toJSONNumbers(d.subarray(3, 6), 3), tMax: toJSONNumber(d[6]) };
-  }
-
-  /** `Ray { origin: Vec3(…), direction: Vec3(…), tMax: … }` in Node's `util.inspect` and `console.log`. */
-  [INSPECT](): string {
-    const d = this.data;
-    return `Ray { origin: ${formatTuple('Vec3', d, 0, 3)}, direction: ${formatTuple('Vec3', d, 3, 3)}, tMax: ${formatNumber(d[6])} }`;
   }
 
   /** The largest parameter the ray reaches (stored as float32). */

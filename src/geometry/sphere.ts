@@ -7,7 +7,7 @@
  * measured from the stored centre and rounded up). Free functions take structural types
  * ({@link SphereLike}); the {@link Sphere} class (last in this file) holds one `Float32Array(4)`.
  */
-import { checkNumbers, fromJSONNumber, INSPECT, toJSONNumber } from '../core/scalar.js';
+import { checkNumbers, fromJSONNumber, inspectable, toJSONNumber } from '../core/scalar.js';
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import type { RayLike } from './ray.js';
 import type { AABBLike } from './aabb.js';
@@ -372,18 +372,25 @@ export interface SphereJSON {
   radius: number | string;
 }
 
+/** `Sphere { center: (x, y, z), radius: r }` in Node's `util.inspect` and `console.log`. */
+function inspectSphere(this: Sphere): string {
+  const d = this.data;
+  return `Sphere { center: (${d[0]}, ${d[1]}, ${d[2]}), radius: ${d[3]} }`;
+}
+
 /**
  * A sphere stored in one `Float32Array(4)`: `center` (a {@link Vec3} view of `data[0..2]`) and
  * `radius` (`data[3]`). With no arguments it is the empty sphere. Methods forward to the free
  * functions above and mutate `this`.
  */
-export class Sphere {
+export class Sphere extends /*@__PURE__*/ inspectable<Sphere>(inspectSphere) {
   /** The four stored floats: `center.xyz, radius`. */
   readonly data: Float32Array;
   /** The centre (a view of `data[0..2]`). */
   readonly center: Vec3;
 
   constructor(center?: ReadonlyNumArray, radius?: number) {
+    super();
     const data = new Float32Array(4);
     this.data = data;
     this.center = Vec3.view(data.buffer, 0);
@@ -462,10 +469,5 @@ export class Sphere {
   /** Entry distance of `ray` into this sphere, or Infinity (see {@link intersectRay}). */
   intersectRay(ray: RayLike): number {
     return intersectRay(this, ray);
-  }
-
-  [INSPECT](): string {
-    const d = this.data;
-    return `Sphere { center: (${d[0]}, ${d[1]}, ${d[2]}), radius: ${d[3]} }`;
   }
 }

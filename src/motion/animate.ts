@@ -18,7 +18,7 @@ import { storeAxis } from '../geometry/boxbound.js';
 import { decompose, fromRotationTranslationScale } from '../core/mat4.js';
 import { angle as quatAngle, conjugate, dot as quatDot, multiply as quatMultiply, slerp } from '../core/quat.js';
 import { transformQuat } from '../core/vec3.js';
-import { checkNumbers, fromJSONNumbers, INSPECT, jsonObject, toJSONNumbers, type JSONNumber, fromJSONNumber, toJSONNumber, formatNumber } from '../core/scalar.js';
+import { checkNumbers, fromJSONNumbers, inspectable, jsonObject, toJSONNumbers, type JSONNumber, fromJSONNumber, toJSONNumber, formatNumber } from '../core/scalar.js';
 
 /**
  * Relative tightness target of {@link AnimatedTransform.motionBounds}: the step count doubles until
@@ -52,6 +52,11 @@ function checkKey(what: string, m: unknown): ArrayLike<number> {
   return k;
 }
 
+/** `AnimatedTransform { startTime: …, endTime: …, rotationAngle: … }` in Node's `util.inspect`. */
+function inspectAnimatedTransform(this: AnimatedTransform): string {
+  return `AnimatedTransform { startTime: ${formatNumber(this.startTime)}, endTime: ${formatNumber(this.endTime)}, rotationAngle: ${formatNumber(this.rotationAngle)}, isAnimated: ${this.isAnimated} }`;
+}
+
 /**
  * A transform moving from the key matrix `start` at `startTime` to `end` at `endTime`.
  *
@@ -64,7 +69,7 @@ function checkKey(what: string, m: unknown): ArrayLike<number> {
  * non-number), an affine last row (RangeError), finite times with `endTime ≥ startTime` (TypeError /
  * RangeError). Equal times give a transform fixed at `start`.
  */
-export class AnimatedTransform {
+export class AnimatedTransform extends /*@__PURE__*/ inspectable<AnimatedTransform>(inspectAnimatedTransform) {
   readonly startTime: number;
   readonly endTime: number;
   /** Decomposition of the start key: translation, unit quaternion `[x, y, z, w]`, scale (x < 0 for a mirror). Do not modify. */
@@ -93,6 +98,7 @@ export class AnimatedTransform {
    * @param endTime when it ends (finite, ≥ `startTime`)
    */
   constructor(start: Iterable<number> | ReadonlyNumArray, startTime: number, end: Iterable<number> | ReadonlyNumArray, endTime: number) {
+    super();
     const k0 = checkKey('start', start);
     const k1 = checkKey('end', end);
     for (let i = 0; i < 16; i++) { this.startKey[i] = k0[i]; this.endKey[i] = k1[i]; }
@@ -138,11 +144,6 @@ export class AnimatedTransform {
   /** `{ start: [16 numbers], startTime, end: [16 numbers], endTime }`: the keys as given, −0 as the string `"-0"`. */
   toJSON(): { start: JSONNumber[]; startTime: JSONNumber; end: JSONNumber[]; endTime: JSONNumber } {
     return { start: toJSONNumbers(this.startKey, 16), startTime: toJSONNumber(this.startTime), end: toJSONNumbers(this.endKey, 16), endTime: toJSONNumber(this.endTime) };
-  }
-
-  /** `AnimatedTransform { startTime: …, endTime: …, rotationAngle: … }` in Node's `util.inspect`. */
-  [INSPECT](): string {
-    return `AnimatedTransform { startTime: ${formatNumber(this.startTime)}, endTime: ${formatNumber(this.endTime)}, rotationAngle: ${formatNumber(this.rotationAngle)}, isAnimated: ${this.isAnimated} }`;
   }
 
   /**
