@@ -17,7 +17,7 @@ import { ratioOf, type CaseResult } from '../bench/harness.js';
 import type { Results } from '../bench/report.js';
 import type { Accuracy } from '../bench/stats.js';
 import { root } from './modules.js';
-import { readSizes, SIZES_FILE, type SizeFile } from './sizes.js';
+import { README_FUNCTIONS, readSizes, SIZES_FILE, type SizeFile } from './sizes.js';
 
 /** The files whose blocks are generated. */
 export const TARGETS = ['README.md', 'docs/bench/README.md'];
@@ -132,6 +132,29 @@ export const PLACEHOLDERS: Record<string, Placeholder> = {
       ['bundle', 'minified', 'gzip'],
       ['---', '---:', '---:'],
       s.sizes.bundles.map((b) => [b.what, fmtBytes(b.bytes), fmtBytes(b.gzip)]),
+    ),
+  /**
+   * `{{functions}}`: per subpath, the export of `README_FUNCTIONS` (scripts/sizes.ts) bundled alone,
+   * and the largest of the subpath's exports that ship no class.
+   */
+  functions: (s) =>
+    table(
+      ['subpath', 'one export', 'minified', 'gzip', 'largest export that ships no class', 'minified'],
+      ['---', '---', '---:', '---:', '---', '---:'],
+      Object.entries(README_FUNCTIONS).map(([name, fn]) => {
+        const f = s.sizes.functions.find((x) => x.key === `${name}.${fn}`);
+        if (!f) throw new Error(`${SIZES_FILE} has no export ${name}.${fn}`);
+        const plain = s.sizes.functions.filter((x) => x.key.startsWith(`${name}.`) && x.classes.length === 0);
+        const big = plain.reduce((a, b) => (b.bytes > a.bytes ? b : a), plain[0]);
+        return [
+          `\`raymath/${name}\``,
+          `\`${fn}\`${f.classes.length > 0 ? ' (class)' : ''}`,
+          fmtBytes(f.bytes),
+          fmtBytes(f.gzip),
+          big ? `\`${big.key.slice(name.length + 1)}\`` : '—',
+          big ? fmtBytes(big.bytes) : '',
+        ];
+      }),
     ),
   /** `{{peers}}`: every operation of every family: raymath's main method against the fastest peer. */
   peers: (s) =>

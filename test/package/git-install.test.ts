@@ -53,7 +53,14 @@ describe('npm install git+file://<a clean clone>', () => {
   it('starts from a checkout without dist/ and installs a package with the ESM, CommonJS and type builds (prepare ran)', () => {
     expect(existsSync(join(clone, 'dist'))).toBe(false);
     const pkg = join(consumer, 'node_modules', 'raymath');
-    for (const f of ['dist/esm/index.js', 'dist/esm/core/vec3.js', 'dist/cjs/index.js', 'dist/cjs/package.json', 'dist/types/index.d.ts', 'dist/raymath.iife.min.js']) {
+    for (const f of [
+      'dist/esm/index.js',
+      'dist/esm/core/vec3.js',
+      'dist/cjs/index.js',
+      'dist/cjs/package.json',
+      'dist/types/index.d.ts',
+      'dist/raymath.iife.min.js',
+    ]) {
       expect(existsSync(join(pkg, f)), f).toBe(true);
     }
     const version = (JSON.parse(readFileSync(join(pkg, 'package.json'), 'utf8')) as { version: string }).version;

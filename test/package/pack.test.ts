@@ -2,9 +2,9 @@
  * The package as users get it: `npm pack`, installed offline into a fresh project, then used from
  * Node ESM, Node CommonJS, a bundler, a `<script>` global and TypeScript (module nodenext, ESM and
  * CJS consumers), and checked by publint and @arethetypeswrong/cli. Also measures the bundle sizes
- * of scripts/sizes.ts (printed as a table, written to dist/package-sizes.json) and checks them against
- * the committed record docs/bench/sizes.json that README's size table is made from
- * (`npm run sizes` rewrites the record, `npm run readme` the table).
+ * of scripts/sizes.ts and of every export of every subpath bundled alone (printed as a table, written
+ * to dist/package-sizes.json) and checks them against the committed record docs/bench/sizes.json that
+ * README's size table is made from (`npm run sizes` rewrites the record, `npm run readme` the table).
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { execFileSync } from 'node:child_process';
@@ -14,7 +14,8 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { runInNewContext } from 'node:vm';
 import { build } from 'esbuild';
-import { BUNDLES, SIZES_FILE, measureSizes, readSizes, type SizeFile } from '../../scripts/sizes.js';
+import { BUNDLES, CONSTRUCTS, SIZES_FILE, measureSizes, readSizes, type SizeFile } from '../../scripts/sizes.js';
+import { readModules } from '../../scripts/modules.js';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
 const bin = (name: string): string => join(root, 'node_modules', '.bin', name);
@@ -128,12 +129,13 @@ describe('the tarball', () => {
     }
   });
 
-  it('runs no install script and has no runtime dependency', () => {
+  it('runs no install script and has no runtime dependency (`prepare`, the build, runs for git and directory installs only)', () => {
     const manifest = JSON.parse(readFileSync(join(consumer, 'node_modules', 'raymath', 'package.json'), 'utf8')) as {
       scripts?: Record<string, string>;
       dependencies?: object;
     };
-    for (const hook of ['preinstall', 'install', 'postinstall', 'prepare']) expect(manifest.scripts?.[hook], hook).toBeUndefined();
+    for (const hook of ['preinstall', 'install', 'postinstall']) expect(manifest.scripts?.[hook], hook).toBeUndefined();
+    expect(manifest.scripts?.prepare).toBe('npm run build');
     expect(manifest.dependencies ?? {}).toEqual({});
     const lock = JSON.parse(readFileSync(join(consumer, 'package-lock.json'), 'utf8')) as { packages: Record<string, { hasInstallScript?: boolean }> };
     expect(lock.packages['node_modules/raymath']).toBeDefined();
@@ -209,6 +211,27 @@ describe('the installed package', () => {
     const got = measured as SizeFile;
     if (process.env.RAYMATH_SIZES === 'write') writeFileSync(join(root, SIZES_FILE), JSON.stringify(got, null, 2) + '\n');
     expect(readSizes()).toEqual(got);
+  }, 120_000);
+
+  it('bundles every export of every subpath alone: a class ships itself, an export that constructs a class ships it, any other export ships no class', async () => {
+    await sizes();
+    const functions = (measured as SizeFile).functions;
+    const modules = readModules().modules;
+    for (const m of modules) expect(functions.filter((f) => f.key.startsWith(`${m.name}.`)).length, m.name).toBeGreaterThan(0);
+    for (const key of Object.keys(CONSTRUCTS))
+      expect(
+        functions.map((f) => f.key),
+        key,
+      ).toContain(key);
+    for (const f of functions) {
+      const dot = f.key.indexOf('.');
+      const m = modules.find((x) => x.name === f.key.slice(0, dot));
+      const name = f.key.slice(dot + 1);
+      expect(f.bytes, f.key).toBeGreaterThan(0);
+      if (m?.classes.includes(name)) expect(f.classes, f.key).toContain(name);
+      else if (CONSTRUCTS[f.key] !== undefined) expect(f.classes, f.key).toContain(CONSTRUCTS[f.key]);
+      else expect(f.classes, `${f.key} ships ${f.classes.join(', ')}`).toEqual([]);
+    }
   }, 120_000);
 
   it('records the bundle of raymath/simd (its wasm inline), and a bundle that does not import it ships no wasm', async () => {
