@@ -2,8 +2,9 @@
  * The package as a git install gives it, before it is published: a clean clone of this repository's
  * HEAD (no dist/) installed into a fresh project by `npm install git+file://<clone>`. npm installs
  * the clone's dependencies and runs its `prepare` script (the build) before packing it, so the
- * installed package has dist/ and imports from Node ESM and CommonJS. Uncommitted changes are not
- * in the clone: the test checks what HEAD holds.
+ * installed package has dist/ and imports from Node ESM and CommonJS. Then README's directory
+ * install: `npm ci` in the clone (which builds), `npm install <the clone's path>` (a link).
+ * Uncommitted changes are not in the clone: the test checks what HEAD holds.
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { execFileSync } from 'node:child_process';
@@ -94,4 +95,20 @@ describe('npm install git+file://<a clean clone>', () => {
     );
     expect(JSON.parse(mustRun('node', ['cjs.cjs'], consumer))).toEqual({ c: [0, 0, 1], isVec3: true, same: true });
   }, 60_000);
+});
+
+describe('npm install <path of a clone> after npm ci in it (README)', () => {
+  it('links the clone, whose build npm ci made, and imports from Node ESM', () => {
+    mustRun('npm', ['ci', '--no-audit', '--no-fund', '--prefer-offline'], clone);
+    expect(existsSync(join(clone, 'dist', 'esm', 'index.js'))).toBe(true);
+    const linked = join(work, 'linked');
+    mkdirSync(linked);
+    writeFileSync(join(linked, 'package.json'), JSON.stringify({ name: 'linked', version: '1.0.0', private: true, type: 'module' }, null, 2));
+    mustRun('npm', ['install', '--no-audit', '--no-fund', '--prefer-offline', clone], linked);
+    writeFileSync(
+      join(linked, 'esm.mjs'),
+      "import { cross } from 'raymath/vec3';\nconsole.log(JSON.stringify(Array.from(cross([0, 0, 0], [1, 0, 0], [0, 1, 0]))));\n",
+    );
+    expect(JSON.parse(mustRun('node', ['esm.mjs'], linked))).toEqual([0, 0, 1]);
+  }, 300_000);
 });
