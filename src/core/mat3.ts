@@ -186,6 +186,50 @@ export function fromScaling<T extends NumArray>(out: T, v: ReadonlyNumArray): T 
   return out;
 }
 
+/** The start of a 12-float WGSL matrix at `offset` in an array of `length`: a RangeError unless it fits. */
+function mat3x3fOffset(where: string, name: string, offset: number, length: number): number {
+  if (typeof offset !== 'number' || !Number.isInteger(offset) || offset < 0) {
+    throw new RangeError(`${where}: offset must be a non-negative integer, got ${String(offset)}`);
+  }
+  if (offset + 12 > length) {
+    throw new RangeError(`${where}: ${name} holds ${length} floats, a mat3x3f at offset ${offset} needs ${offset + 12}`);
+  }
+  return offset;
+}
+
+/**
+ * Writes the 3×3 `m` into `out` at float `offset` in WGSL's `mat3x3<f32>` layout: three columns of
+ * four floats, the fourth of each (the padding) written as 0 (12 floats, 48 bytes; a uniform or
+ * storage buffer's alignment is 16 bytes). Cf. the WGSL spec, "Alignment and Size"; wgpu-matrix's mat3.
+ * @throws RangeError if `offset` is not a non-negative integer or `out` has fewer than `offset + 12` floats.
+ * @returns `out`
+ */
+export function toMat3x3f<T extends NumArray>(out: T, m: ReadonlyNumArray, offset: number = 0): T {
+  const o = mat3x3fOffset('mat3.toMat3x3f', 'out', offset, out.length);
+  const m0 = m[0], m1 = m[1], m2 = m[2], m3 = m[3], m4 = m[4], m5 = m[5], m6 = m[6], m7 = m[7], m8 = m[8];
+  out[o] = m0; out[o + 1] = m1; out[o + 2] = m2; out[o + 3] = 0;
+  out[o + 4] = m3; out[o + 5] = m4; out[o + 6] = m5; out[o + 7] = 0;
+  out[o + 8] = m6; out[o + 9] = m7; out[o + 10] = m8; out[o + 11] = 0;
+  return out;
+}
+
+/**
+ * Reads the 3×3 at float `offset` of `data` in WGSL's `mat3x3<f32>` layout (three columns of four
+ * floats, the padding ignored) into the column-major 3×3 `out`; the inverse of {@link toMat3x3f}.
+ * @throws RangeError if `offset` is not a non-negative integer or `data` has fewer than `offset + 12` floats.
+ * @returns `out`
+ */
+export function fromMat3x3f<T extends NumArray>(out: T, data: ReadonlyNumArray, offset: number = 0): T {
+  const o = mat3x3fOffset('mat3.fromMat3x3f', 'data', offset, data.length);
+  const m0 = data[o], m1 = data[o + 1], m2 = data[o + 2];
+  const m3 = data[o + 4], m4 = data[o + 5], m5 = data[o + 6];
+  const m6 = data[o + 8], m7 = data[o + 9], m8 = data[o + 10];
+  out[0] = m0; out[1] = m1; out[2] = m2;
+  out[3] = m3; out[4] = m4; out[5] = m5;
+  out[6] = m6; out[7] = m7; out[8] = m8;
+  return out;
+}
+
 /**
  * A column-major 3×3 matrix stored in a `Float32Array` of 9. `new Mat3()` is the identity.
  * Instance methods forward to the free functions of this module, mutate `this` and return it.

@@ -1026,6 +1026,26 @@ export function targetTo<T extends NumArray>(out: T, eye: ReadonlyNumArray, targ
 }
 
 /**
+ * The model matrix `m` with its translation taken relative to the eye: `out = m` with
+ * `out[12..14] = m[12..14] − eye`, in double, rounded once on store. For an affine `m` this is
+ * `translation(−eye) · m`, the model matrix of a camera-relative scene (view matrix built with its eye
+ * at the origin). `m` and `eye` may be Float64Arrays of world coordinates (10^7 m and beyond): the
+ * float32 translation is then within 1 float32 ulp of the exact relative one. Cf. Cozzi & Ring, 3D
+ * Engine Design for Virtual Globes (2011), ch. 5 "Vertex Transform Precision" (rendering relative to eye).
+ * @returns `out`
+ */
+export function relativeToEye<T extends NumArray>(out: T, m: ReadonlyNumArray, eye: ReadonlyNumArray): T {
+  const m0 = m[0], m1 = m[1], m2 = m[2], m3 = m[3], m4 = m[4], m5 = m[5], m6 = m[6], m7 = m[7];
+  const m8 = m[8], m9 = m[9], m10 = m[10], m11 = m[11], m15 = m[15];
+  const tx = m[12] - eye[0], ty = m[13] - eye[1], tz = m[14] - eye[2];
+  out[0] = m0; out[1] = m1; out[2] = m2; out[3] = m3;
+  out[4] = m4; out[5] = m5; out[6] = m6; out[7] = m7;
+  out[8] = m8; out[9] = m9; out[10] = m10; out[11] = m11;
+  out[12] = tx; out[13] = ty; out[14] = tz; out[15] = m15;
+  return out;
+}
+
+/**
  * A column-major 4×4 matrix stored in a `Float32Array` of 16. `new Mat4()` is the identity.
  * Instance methods forward to the free functions of this module, mutate `this` and return it.
  */

@@ -431,6 +431,29 @@ export function triangleNormal<T extends NumArray>(out: T, a: ReadonlyNumArray, 
 }
 
 /**
+ * A double vector `v` as two float32 vectors whose sum is `v` to about 2^-48 relative (the pair a
+ * shader adds back as an emulated double, e.g. a world position relative to a high/low eye):
+ * `high = fround(v)`, `low = fround(v − high)` per component, both rounded even into a Float64Array.
+ * |high + low − v| ≤ max(2^-48·|v|, 2^-150); exact (low = 0) when v is a float32. A high that is not
+ * finite (NaN, ±Infinity, or a finite v beyond the float32 range) gives low = 0, never NaN from
+ * finite input. `outHigh` and `outLow` may alias `v` (not each other). Cf. Cozzi & Ring, 3D Engine
+ * Design for Virtual Globes (2011), ch. 5 (GPU relative to eye, DSFUN90's double-single encoding).
+ * @returns `outHigh`
+ */
+export function splitHighLow<T extends NumArray>(outHigh: T, outLow: NumArray, v: ReadonlyNumArray): T {
+  // keep in sync with src/kernels/batch.ts:splitHighLow (test/kernels/batch.test.ts
+  // "splitHighLow = vec3.splitHighLow per element", bit for bit)
+  const x = v[0], y = v[1], z = v[2];
+  const hx = Math.fround(x), hy = Math.fround(y), hz = Math.fround(z);
+  const lx = hx - hx === 0 ? Math.fround(x - hx) : 0;
+  const ly = hy - hy === 0 ? Math.fround(y - hy) : 0;
+  const lz = hz - hz === 0 ? Math.fround(z - hz) : 0;
+  outHigh[0] = hx; outHigh[1] = hy; outHigh[2] = hz;
+  outLow[0] = lx; outLow[1] = ly; outLow[2] = lz;
+  return outHigh;
+}
+
+/**
  * A 3-vector, point or normal stored in a `Float32Array` of length 3. Instance methods forward to
  * the free functions of this module, mutate `this` and return it, so they chain:
  * `new Vec3(1, 2, 3).normalize().scale(2)`. `v.length` is the element count (3), as for every

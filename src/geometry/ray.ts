@@ -6,6 +6,7 @@
  * Matrices are 4×4 column-major with the translation in `m[12..14]`.
  */
 import type { DepthConvention } from '../core/mat4.js';
+import { invert, multiply } from '../core/mat4.js';
 import { checkNumbers, formatNumber, formatTuple, fromJSONNumber, fromJSONNumbers, INSPECT, jsonObject, toJSONNumber, toJSONNumbers, type JSONNumber } from '../core/scalar.js';
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import { Vec3, divideByW } from '../core/vec3.js';
@@ -332,6 +333,28 @@ export function fromNDC<T extends MutableRayLike>(out: T, x: number, y: number, 
   const nf = (nw < 0 ? -nw : nw) * (fw < 0 ? -fw : fw);
   out.tMax = !(len > 0) ? 0 : infinite || !(nf > 0) ? Infinity : len / nf;
   return out;
+}
+
+// fromCamera's scratch: projection · view and its inverse, in double
+const CAMERA_VP = /*@__PURE__*/ new Float64Array(16);
+const CAMERA_INV = /*@__PURE__*/ new Float64Array(16);
+
+/**
+ * The picking ray through the NDC point `(x, y)` of the camera `projection · view`, as {@link fromNDC}
+ * gives it for that camera's inverse, with the product and the inverse taken in double inside
+ * (`mat4.multiply` and `mat4.invert` into Float64Arrays), whatever the matrices' storage (`Mat4`,
+ * Float32Array, Float64Array, number[]): the accuracy of the double path, no float32 inverse in between.
+ * Not re-entrant (module scratch), no allocation. Returns `null` with `out` untouched when the
+ * product is numerically singular (`mat4.invert`'s rule), as `mat4.invert` does.
+ * @throws RangeError if `depth` is not `'NO'`, `'ZO'` or `'reverseZ'`.
+ * @returns `out`, or `null` when `projection · view` is singular
+ */
+export function fromCamera<T extends MutableRayLike>(out: T, x: number, y: number, view: ReadonlyNumArray, projection: ReadonlyNumArray, depth: DepthConvention = 'NO'): T | null {
+  if (depth !== 'NO' && depth !== 'ZO' && depth !== 'reverseZ') {
+    throw new RangeError(`ray.fromCamera: depth must be 'NO', 'ZO' or 'reverseZ', got ${String(depth)}`);
+  }
+  if (invert(CAMERA_INV, multiply(CAMERA_VP, projection, view)) === null) return null;
+  return fromNDC(out, x, y, CAMERA_INV, depth);
 }
 
 /**

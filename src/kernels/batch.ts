@@ -395,6 +395,31 @@ export function cullBoxes(outMask: Uint8Array, frustum: FrustumLike, boxes: Read
 }
 
 // ---------------------------------------------------------------------------------------------
+// Large worlds
+// ---------------------------------------------------------------------------------------------
+
+/**
+ * Packed double points `[x0, y0, z0, x1, …]` split into float32 pairs, point for point exactly
+ * `vec3.splitHighLow`: `high = fround(p)`, `low = fround(p − high)` (low = 0 where high is not
+ * finite), so a shader's `high + low` is `p` to about 2^-48 relative. `count` (points) defaults to
+ * the most that `points`, `outHigh` and `outLow` all hold; checked by `scalar.checkCount`.
+ * @returns `outHigh`
+ */
+export function splitHighLow<T extends NumArray>(outHigh: T, outLow: NumArray, points: ReadonlyNumArray, count?: number): T {
+  const a = available(points.length, outHigh.length, 3), b = Math.floor(outLow.length / 3);
+  const n = 3 * checkCount('batch.splitHighLow', count, a < b ? a : b);
+  // keep in sync with src/core/vec3.ts:splitHighLow (test/kernels/batch.test.ts
+  // "splitHighLow = vec3.splitHighLow per element", bit for bit)
+  for (let i = 0; i < n; i++) {
+    const v = points[i];
+    const h = Math.fround(v);
+    outHigh[i] = h;
+    outLow[i] = h - h === 0 ? Math.fround(v - h) : 0;
+  }
+  return outHigh;
+}
+
+// ---------------------------------------------------------------------------------------------
 // Count rule helper
 
 /** Whole elements of `stride` numbers both arrays hold: the `available` of `scalar.checkCount`. */

@@ -208,3 +208,45 @@ describe('Mat3 class', () => {
     expect(m.clone()).toBeInstanceOf(Mat3);
   });
 });
+
+describe('mat3.toMat3x3f / fromMat3x3f (WGSL mat3x3<f32>: three columns padded to four floats)', () => {
+  it('writes each column into four floats at the offset, pads with 0, and touches nothing else', () => {
+    const rng = new Rng(2101);
+    for (const offset of [0, 4, 13]) {
+      const m = randomMat3(rng);
+      const out = new Float32Array(offset + 16).fill(7);
+      expect(mat3.toMat3x3f(out, m, offset)).toBe(out);
+      for (let c = 0; c < 3; c++) {
+        for (let r = 0; r < 3; r++) expect(out[offset + 4 * c + r]).toBe(m[3 * c + r]);
+        expect(Object.is(out[offset + 4 * c + 3], 0)).toBe(true);
+      }
+      for (let i = 0; i < out.length; i++) if (i < offset || i >= offset + 12) expect(out[i]).toBe(7);
+    }
+    // the default offset is 0
+    const m = randomMat3(rng);
+    expect(Array.from(mat3.toMat3x3f(new Float32Array(12), m))).toEqual(Array.from(mat3.toMat3x3f(new Float32Array(12), m, 0)));
+  });
+
+  it('fromMat3x3f reads back what toMat3x3f wrote, bit for bit, ignoring the padding', () => {
+    const rng = new Rng(2102);
+    for (let i = 0; i < 200; i++) {
+      const m = randomMat3(rng);
+      const offset = rng.int(20);
+      const buf = new Float32Array(offset + 12 + rng.int(5));
+      mat3.toMat3x3f(buf, m, offset);
+      buf[offset + 3] = NaN; buf[offset + 7] = 1e30; buf[offset + 11] = -1;
+      expect(Array.from(mat3.fromMat3x3f(new Float32Array(9), buf, offset))).toEqual(Array.from(m));
+    }
+  });
+
+  it('an offset past the array, an array too short, a negative or non-integer offset: RangeError naming the argument', () => {
+    const m = mat3.create();
+    expect(() => mat3.toMat3x3f(new Float32Array(11), m)).toThrow(RangeError);
+    expect(() => mat3.toMat3x3f(new Float32Array(16), m, 5)).toThrow(/mat3\.toMat3x3f: out holds 16 floats, a mat3x3f at offset 5 needs 17/);
+    expect(() => mat3.toMat3x3f(new Float32Array(16), m, 16)).toThrow(RangeError);
+    for (const bad of [-1, 1.5, NaN, Infinity]) expect(() => mat3.toMat3x3f(new Float32Array(64), m, bad)).toThrow(/mat3\.toMat3x3f: offset must be a non-negative integer/);
+    expect(() => mat3.fromMat3x3f(new Float32Array(9), new Float32Array(12), 1)).toThrow(/mat3\.fromMat3x3f: data holds 12 floats/);
+    expect(() => mat3.fromMat3x3f(new Float32Array(9), new Float32Array(24), -4)).toThrow(RangeError);
+    expect(mat3.toMat3x3f(new Float32Array(16), m, 4)[4]).toBe(1);
+  });
+});

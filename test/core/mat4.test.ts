@@ -10,6 +10,8 @@ import { report } from '../oracle/report.js';
 import { mulMat4 } from '../oracle/exact.js';
 import * as O from '../oracle/mat.js';
 import { GL_MATRIX } from '../glmatrix/peers.js';
+import { exactDifference } from '../oracle/largeworld.js';
+import { ulpError } from '../oracle/ulp.js';
 
 const ORDERS: EulerOrder[] = ['xyz', 'xzy', 'yxz', 'yzx', 'zxy', 'zyx'];
 const N = 10000;
@@ -785,5 +787,49 @@ describe('Euler orders are validated and written once', () => {
       expect(e2[0] === 0, `toEuler at δ = ${d}`).toBe(locked);
     }
     expect(quat.GIMBAL_COS).toBe(1e-8);
+  });
+});
+
+describe('mat4.relativeToEye (the model matrix with its translation relative to the eye)', () => {
+  it('the translation is within 1 float32 ulp of the exact m.t − eye, world coordinates of 10^7 m in Float64Arrays', () => {
+    const rng = new Rng(2201);
+    const w = new Worst<unknown>();
+    const out = new Float32Array(16);
+    for (let i = 0; i < 20000; i++) {
+      const m = Float64Array.from(rng.affine());
+      const eye = new Float64Array(3);
+      for (let k = 0; k < 3; k++) {
+        eye[k] = rng.range(-1e7, 1e7) + rng.next() * 2 ** -20;
+        // the object within 10^-3 … 10^4 m of the eye
+        m[12 + k] = eye[k] + rng.logMagnitude(-3, 4) + rng.next() * 2 ** -30;
+      }
+      mat4.relativeToEye(out, m, eye);
+      for (let k = 0; k < 3; k++) w.add(ulpError(out[12 + k], exactDifference(m[12 + k], eye[k])), { m: Array.from(m), eye: Array.from(eye) });
+      for (const k of [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 15]) expect(out[k]).toBe(Math.fround(m[k]));
+    }
+    w.expectAtMost(1, 'translation error, float32 ulps of the exact relative translation');
+    report({ module: 'mat4', fn: 'relativeToEye', inputs: '2·10^4 affine Float64Array matrices, eye within 1e7 m of the origin, object 1e-3…1e4 m from it', metric: 'float32 ulps of the exact relative translation (exact rational m.t − eye)', worst: w.value, samples: w.count, bound: 1 });
+  });
+
+  it('an affine float32 model matrix gives translation(−eye) · m (exact oracle), and out may alias m', () => {
+    const rng = new Rng(2202);
+    for (let i = 0; i < 500; i++) {
+      const m = rng.affine(), eye = rng.vec3(-100, 100);
+      const T = mat4.fromTranslation(new Float64Array(16), [-eye[0], -eye[1], -eye[2]]);
+      const want = mulMat4(T, m).map(Math.fround);
+      expect(Array.from(mat4.relativeToEye(new Float32Array(16), m, eye))).toEqual(want);
+      const alias = Float32Array.from(m);
+      expect(Array.from(mat4.relativeToEye(alias, alias, eye))).toEqual(want);
+    }
+  });
+
+  it('keeps sub-millimetre positions near an eye 6.4·10^6 m from the origin, where a float32 model matrix loses 0.25 m', () => {
+    const eye = Float64Array.of(6378137.25, 1234.5, -2e3);
+    const m = mat4.fromTranslation(new Float64Array(16), [6378137.25 + 3.0001234, 1234.5 - 0.5, -2e3 + 10.0004]);
+    const rte = mat4.relativeToEye(new Float32Array(16), m, eye);
+    expect(Math.abs(rte[12] - 3.0001234)).toBeLessThan(1e-6);
+    expect(Math.abs(rte[14] - 10.0004)).toBeLessThan(1e-6);
+    // the naive float32 translation, relative to the eye afterwards in double
+    expect(Math.abs(Math.fround(m[12]) - eye[0] - 3.0001234)).toBeGreaterThan(0.1);
   });
 });

@@ -5,6 +5,7 @@ import { Rng } from '../oracle/rng.js';
 import { ulpError, ulpErrorOfMagnitude, ulpErrorPerComponent } from '../oracle/ulp.js';
 import { Worst, expectNoNaN } from '../oracle/assert.js';
 import { report } from '../oracle/report.js';
+import { splitError } from '../oracle/largeworld.js';
 import {
   angleExact,
   angleKahan,
@@ -556,5 +557,78 @@ describe('divideByW', () => {
       const z = m[2] * p[0] + m[6] * p[1] + m[10] * p[2] + m[14];
       expect(vec3.transformPoint(new Float64Array(3), p, m)).toEqual(vec3.divideByW(new Float64Array(3), x, y, z, 0));
     }
+  });
+});
+
+describe('vec3.splitHighLow (a double as a float32 high/low pair)', () => {
+  /** A double with a full 53-bit significand, magnitude 10^lo … 10^hi, random sign. */
+  function fullDouble(rng: Rng, lo: number, hi: number): number {
+    const m = 1 + rng.next() + rng.next() * 2 ** -32;
+    return (rng.next() < 0.5 ? -1 : 1) * m * Math.pow(10, rng.range(lo, hi));
+  }
+
+  it('high + low, added in double, is within 2^-48·|v| of v (exact rational oracle), high = fround(v)', () => {
+    const rng = new Rng(2001);
+    const w = new Worst<number>();
+    const hi = new Float32Array(3), lo = new Float32Array(3);
+    for (let i = 0; i < 20000; i++) {
+      const v = [fullDouble(rng, -30, 30), fullDouble(rng, 6, 8), fullDouble(rng, -3, 3)];
+      vec3.splitHighLow(hi, lo, v);
+      for (let k = 0; k < 3; k++) {
+        expect(hi[k]).toBe(Math.fround(v[k]));
+        w.add(splitError(v[k], hi[k], lo[k]) / Math.abs(v[k]), v[k]);
+      }
+    }
+    w.expectAtMost(2 ** -48, 'relative error of high + low');
+    report({ module: 'vec3', fn: 'splitHighLow', inputs: '6·10^4 doubles with 53-bit significands, |v| 1e-30…1e30', metric: '|high + low − v| / |v|, exact (high + low added in double)', worst: w.value, samples: w.count, bound: 2 ** -48 });
+  });
+
+  it('exact when v is a float32 (low = 0) or has at most 48 significant bits', () => {
+    const rng = new Rng(2002);
+    const hi = new Float64Array(3), lo = new Float64Array(3);
+    for (let i = 0; i < 2000; i++) {
+      const f = Array.from(rng.vec3(-1e7, 1e7));
+      vec3.splitHighLow(hi, lo, f);
+      expect(Array.from(hi)).toEqual(f);
+      expect(Array.from(lo)).toEqual([0, 0, 0]);
+      // 48 significant bits: an integer below 2^48, scaled by a power of two
+      const v = [0, 1, 2].map(() => (Math.floor(rng.next() * 2 ** 24) * 2 ** 24 + Math.floor(rng.next() * 2 ** 24)) * 2 ** (rng.int(80) - 60));
+      vec3.splitHighLow(hi, lo, v);
+      for (let k = 0; k < 3; k++) expect(hi[k] + lo[k]).toBe(v[k]);
+    }
+  });
+
+  it('edges: beyond float32 → (±Infinity, 0); ±Infinity → (±Infinity, 0); NaN → (NaN, 0); subnormals within 2^-150', () => {
+    const hi = new Float64Array(3), lo = new Float64Array(3);
+    vec3.splitHighLow(hi, lo, [1e39, -1e300, 3.4028235677973366e38]);
+    expect(Array.from(hi)).toEqual([Infinity, -Infinity, Infinity]);
+    expect(Array.from(lo)).toEqual([0, 0, 0]);
+    vec3.splitHighLow(hi, lo, [Infinity, -Infinity, NaN]);
+    expect(Array.from(hi)).toEqual([Infinity, -Infinity, NaN]);
+    expect(Array.from(lo)).toEqual([0, 0, 0]);
+    // the largest float32 plus a remainder stays finite
+    const big = 3.4028234663852886e38 + 1e30;
+    vec3.splitHighLow(hi, lo, [big, -big, 0]);
+    expect(hi[0]).toBe(3.4028234663852886e38);
+    expect(splitError(big, hi[0], lo[0])).toBeLessThanOrEqual(2 ** -48 * big);
+    const rng = new Rng(2003);
+    for (let i = 0; i < 5000; i++) {
+      const v = [rng.logMagnitude(-47, -30), rng.logMagnitude(-320, -38), rng.logMagnitude(-38, -36)];
+      vec3.splitHighLow(hi, lo, v);
+      for (let k = 0; k < 3; k++) {
+        expect(Number.isNaN(hi[k]) || Number.isNaN(lo[k])).toBe(false);
+        expect(splitError(v[k], hi[k], lo[k]), `v = ${v[k]}`).toBeLessThanOrEqual(Math.max(2 ** -48 * Math.abs(v[k]), 2 ** -150));
+      }
+    }
+  });
+
+  it('rounds into Float64Array outputs too, and outHigh may be v itself', () => {
+    const v = Float64Array.of(6378137.123456789, -0.1, 1 / 3);
+    const want = [Math.fround(v[0]), Math.fround(v[1]), Math.fround(v[2])];
+    const lo = new Float64Array(3);
+    expect(vec3.splitHighLow(v, lo, v)).toBe(v);
+    expect(Array.from(v)).toEqual(want);
+    for (let k = 0; k < 3; k++) expect(lo[k]).toBe(Math.fround(lo[k]));
+    expect(lo[0]).toBe(Math.fround(6378137.123456789 - want[0]));
   });
 });

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { mat3 as glMat3 } from 'gl-matrix';
+import { mat3 as wMat3 } from 'wgpu-matrix';
 import * as mat3 from '../../src/core/mat3.js';
 import * as mat4 from '../../src/core/mat4.js';
 import { Rng } from '../oracle/rng.js';
@@ -185,5 +186,27 @@ describe('mat3 agrees with gl-matrix 3.4.4 on structured inputs and on every cop
       worst.add(ulpErrorOfMagnitude(o, t), m);
     }
     worst.expectAtMost(1, 'normalMatrix vs normalFromMat4 (structured)');
+  });
+});
+
+describe('mat3.toMat3x3f against wgpu-matrix 3.4.2 (its mat3 is the 12-float padded WGSL layout)', () => {
+  it('toMat3x3f of a 3×3 equals wgpu-matrix mat3.create of the same 9 values; fromMat4 and multiply agree in that layout', () => {
+    const rng = new Rng(2401);
+    let bad = 0;
+    for (let i = 0; i < N; i++) {
+      const m = randomMat3(rng);
+      const w = wMat3.create(m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8]);
+      const ours = mat3.toMat3x3f(new Float32Array(12), m);
+      if (!ours.every((v, k) => Object.is(v, w[k]))) bad++;
+      expect(Array.from(mat3.fromMat3x3f(new Float32Array(9), w))).toEqual(Array.from(m));
+      const m4 = rng.affine();
+      expect(Array.from(mat3.toMat3x3f(new Float32Array(12), mat3.fromMat4(new Float32Array(9), m4)))).toEqual(Array.from(wMat3.fromMat4(m4)));
+      // products in wgpu-matrix's padded storage read back as 3×3s, to float32 rounding
+      const b = randomMat3(rng);
+      const prod = mat3.fromMat3x3f(new Float32Array(9), wMat3.multiply(w, wMat3.create(b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7], b[8])));
+      expect(ulpErrorOfMagnitude(prod, mat3.multiply(new Float32Array(9), m, b))).toBeLessThanOrEqual(4);
+    }
+    expect(bad, 'matrices whose 12 floats differ from wgpu-matrix').toBe(0);
+    report({ module: 'mat3', fn: 'toMat3x3f', inputs: `${N} random 3×3`, metric: 'inputs where any of the 12 floats differs from wgpu-matrix 3.4.2 mat3.create', worst: bad, samples: N, bound: 0 });
   });
 });

@@ -286,3 +286,41 @@ describe('batch.transformBoxes outward rounding', () => {
     }
   });
 });
+
+describe('batch.splitHighLow', () => {
+  it('splitHighLow = vec3.splitHighLow per element, bit for bit (edges included)', () => {
+    const rng = new Rng(2301);
+    const n = 1000;
+    const pts = new Float64Array(3 * n);
+    for (let i = 0; i < 3 * n; i++) pts[i] = (1 + rng.next() + rng.next() * 2 ** -32) * rng.logMagnitude(-45, 39);
+    pts.set([NaN, Infinity, -Infinity, 1e39, -0, 3.4028235677973366e38, 1e-46, -1e-300, 6378137.1234567], 0);
+    for (const out of [() => new Float32Array(3 * n), () => new Float64Array(3 * n)]) {
+      const hi = out(), lo = out();
+      expect(batch.splitHighLow(hi, lo, pts)).toBe(hi);
+      const h = new Float64Array(3), l = new Float64Array(3);
+      for (let i = 0; i < n; i++) {
+        vec3.splitHighLow(h, l, pts.subarray(3 * i, 3 * i + 3));
+        for (let k = 0; k < 3; k++) {
+          expect(Object.is(hi[3 * i + k], Math.fround(h[k])) && Object.is(lo[3 * i + k], l[k]), `point ${i}`).toBe(true);
+        }
+      }
+    }
+  });
+
+  it('count: defaults to what all three arrays hold, is checked (RangeError), and in-place works', () => {
+    const pts = Float64Array.of(1.1, 2.2, 3.3, 4.4, 5.5, 6.6, 7.7);
+    const hi = new Float32Array(9).fill(9), lo = new Float32Array(4).fill(9);
+    batch.splitHighLow(hi, lo, pts);
+    // one whole point fits in lo
+    expect(hi[3]).toBe(9);
+    expect(lo[3]).toBe(9);
+    expect(hi[0]).toBe(Math.fround(1.1));
+    expect(() => batch.splitHighLow(hi, lo, pts, 2)).toThrow(/batch\.splitHighLow: count must be an integer in \[0, 1\]/);
+    expect(() => batch.splitHighLow(hi, new Float32Array(9), pts, 1.5)).toThrow(RangeError);
+    expect(() => batch.splitHighLow(hi, new Float32Array(9), pts, -1)).toThrow(RangeError);
+    batch.splitHighLow(hi, new Float32Array(9), pts, 0);
+    const inPlace = Float64Array.from(pts.subarray(0, 6)), low = new Float64Array(6);
+    batch.splitHighLow(inPlace, low, inPlace);
+    for (let i = 0; i < 6; i++) expect(inPlace[i] + low[i]).toBe(Math.fround(pts[i]) + Math.fround(pts[i] - Math.fround(pts[i])));
+  });
+});
