@@ -271,6 +271,13 @@ export type { DepthConvention } from '../core/mat4.js';
 const FAR_W_ZERO = 2 ** -22;
 
 /**
+ * The same threshold for the double inverse of {@link fromCamera}: far above the double rounding of
+ * an infinite projection's inverse, far below the w of any finite far plane a float32 projection
+ * holds (whose far/near ratio is below 2^25), so such a plane stays finite.
+ */
+const FAR_W_ZERO_DOUBLE = 2 ** -40;
+
+/**
  * The picking ray through the NDC point `(x, y)` (x right, y up, both in [−1, 1]) of a camera whose
  * inverse view-projection matrix is `inverseViewProjection`, written to `out`: `origin` = the point
  * on the near plane, `direction` = the unit vector from it toward the far-plane point, `tMax` = the
@@ -284,14 +291,20 @@ const FAR_W_ZERO = 2 ** -22;
  * A matrix that maps both points to one gives a zero direction and `tMax = 0`.
  * Accuracy: the float32 storage of an inverse perspective matrix, not this function, limits the
  * direction (most with a near plane close to the eye and −1..1 or 0..1 depth); keep the inverse in
- * double, `mat4.invert(new Float64Array(16), viewProjection)`, for a ray as exact as the float32
- * view and projection allow (measured in docs/accuracy.md).
+ * double, `mat4.invert(new Float64Array(16), viewProjection)` (or use {@link fromCamera}), for a ray
+ * as exact as the float32 view and projection allow (measured in docs/accuracy.md).
  * From a pixel `(px, py)` of a `width × height` image (y down): `x = 2(px + 0.5)/width − 1`,
  * `y = 1 − 2(py + 0.5)/height`.
  * @throws RangeError if `depth` is not `'NO'`, `'ZO'` or `'reverseZ'`.
  * @returns `out`
  */
 export function fromNDC<T extends MutableRayLike>(out: T, x: number, y: number, inverseViewProjection: ReadonlyNumArray, depth: DepthConvention = 'NO'): T {
+  return unprojectRay(out, x, y, inverseViewProjection, depth, FAR_W_ZERO);
+}
+
+// fromNDC's body, with the far-w threshold as a parameter: 2^-22 for an inverse that may be
+// float32 (fromNDC), FAR_W_ZERO_DOUBLE for the double inverse of fromCamera
+function unprojectRay<T extends MutableRayLike>(out: T, x: number, y: number, inverseViewProjection: ReadonlyNumArray, depth: DepthConvention, farWZero: number): T {
   let zn: number, zf: number;
   if (depth === 'NO') {
     zn = -1; zf = 1;
@@ -315,7 +328,7 @@ export function fromNDC<T extends MutableRayLike>(out: T, x: number, y: number, 
   let fw = cw + m11 * zf;
   // a far w within rounding of the w row's magnitude is the point at infinity
   const wScale = (ax < 0 ? -ax : ax) + (ay < 0 ? -ay : ay) + (m11 < 0 ? -m11 : m11) + (m15 < 0 ? -m15 : m15);
-  if ((fw < 0 ? -fw : fw) <= FAR_W_ZERO * wScale) fw = 0;
+  if ((fw < 0 ? -fw : fw) <= farWZero * wScale) fw = 0;
   // far w of the other sign than the near one (a matrix of another convention): the segment from
   // the near point to the far one passes through infinity, and so does the ray
   const infinite = fw === 0 || (nw < 0) !== (fw < 0);
@@ -344,7 +357,8 @@ const CAMERA_INV = /*@__PURE__*/ new Float64Array(16);
  * gives it for that camera's inverse, with the product and the inverse taken in double inside
  * (`mat4.multiply` and `mat4.invert` into Float64Arrays), whatever the matrices' storage (`Mat4`,
  * Float32Array, Float64Array, number[]): the accuracy of the double path, no float32 inverse in between.
- * Not re-entrant (module scratch), no allocation. Returns `null` with `out` untouched when the
+ * A far plane counts as infinite only when its w is within 2^-40 (not 2^-22) of the w row, so a
+ * finite far plane of a float32 projection stays finite. No allocation. `null`, `out` untouched, when the
  * product is numerically singular (`mat4.invert`'s rule), as `mat4.invert` does.
  * @throws RangeError if `depth` is not `'NO'`, `'ZO'` or `'reverseZ'`.
  * @returns `out`, or `null` when `projection · view` is singular
@@ -354,7 +368,7 @@ export function fromCamera<T extends MutableRayLike>(out: T, x: number, y: numbe
     throw new RangeError(`ray.fromCamera: depth must be 'NO', 'ZO' or 'reverseZ', got ${String(depth)}`);
   }
   if (invert(CAMERA_INV, multiply(CAMERA_VP, projection, view)) === null) return null;
-  return fromNDC(out, x, y, CAMERA_INV, depth);
+  return unprojectRay(out, x, y, CAMERA_INV, depth, FAR_W_ZERO_DOUBLE);
 }
 
 /**

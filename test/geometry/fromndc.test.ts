@@ -1,11 +1,13 @@
 import { describe, expect, it } from 'vitest';
 import * as mat4 from '../../src/core/mat4.js';
-import { Ray, fromNDC } from '../../src/geometry/ray.js';
+import { Mat4 } from '../../src/core/mat4.js';
+import { Ray, fromCamera, fromNDC } from '../../src/geometry/ray.js';
 import type { DepthConvention } from '../../src/geometry/ray.js';
 import { Rng } from '../oracle/rng.js';
 import { Worst, expectNoNaN } from '../oracle/assert.js';
 import { report } from '../oracle/report.js';
 import { angle64, inverse64, pickRay64, randomCamera, unproject64, type Camera64 } from '../oracle/camera.js';
+import { frustumPickRay64, randomFrustumCamera, type FrustumCamera64 } from '../oracle/picking.js';
 
 type Kind = 'perspective' | 'perspective ∞' | 'ortho';
 const DEPTHS: DepthConvention[] = ['NO', 'ZO', 'reverseZ'];
@@ -184,5 +186,83 @@ describe('ray.fromNDC', () => {
     expectNoNaN(q.direction, 'direction');
     expect(q.origin).toEqual([Infinity, 0, -Infinity]);
     expect(Number.isNaN(q.tMax)).toBe(false);
+  });
+});
+
+describe('ray.fromCamera (the picking ray from the view and projection matrices as kept, inverse in double)', () => {
+  const FLIP_Z = Float64Array.of(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, -1, 0, 0, 0, 1, 1);
+
+  /** The projection a user builds for the camera (float32 Mat4); off-axis reverse-Z is z → w − z of frustumZO. */
+  function projectionOf(depth: DepthConvention, cam: FrustumCamera64): Mat4 {
+    const P = new Mat4();
+    const { left: l, right: r, bottom: b, top: t, near: n, far: f } = cam;
+    if (cam.symmetric) {
+      if (depth === 'NO') mat4.perspective(P, cam.fovy, cam.aspect, n, f);
+      else if (depth === 'ZO') mat4.perspectiveZO(P, cam.fovy, cam.aspect, n, f);
+      else mat4.perspectiveReverseZ(P, cam.fovy, cam.aspect, n, f);
+    } else if (depth === 'NO') mat4.frustum(P, l, r, b, t, n, f);
+    else if (depth === 'ZO') mat4.frustumZO(P, l, r, b, t, n, f);
+    else mat4.multiply(P, FLIP_Z, mat4.frustumZO(new Float64Array(16), l, r, b, t, n, f));
+    return P;
+  }
+
+  for (const depth of DEPTHS) {
+    for (const offAxis of [false, true]) {
+      const regime = `${depth}, ${offAxis ? 'off-axis' : 'symmetric'}, near 0.01–0.1, far 10^3–10^6 or ∞`;
+      it(`${regime}: fromCamera is within 3e-7 rad of the camera's ray in float64; the classes path (Mat4 view-projection and inverse, then fromNDC) is not`, () => {
+        const rng = new Rng(2500 + 10 * DEPTHS.indexOf(depth) + (offAxis ? 1 : 0));
+        const classes = new Worst(), camera = new Worst();
+        const ray = new Ray(), ray2 = new Ray();
+        for (let c = 0; c < CAMERAS; c++) {
+          const cam = randomFrustumCamera(rng, offAxis);
+          const view = mat4.lookAt(new Mat4(), cam.eye, cam.target, cam.up);
+          const proj = projectionOf(depth, cam);
+          const inv = proj.clone().multiply(view).invert();
+          expect(inv, 'Mat4 inverse of the view-projection').not.toBeNull();
+          for (const [x, y] of ndcPoints(rng)) {
+            const want = frustumPickRay64(cam, x, y);
+            const input = { cam, x, y };
+            fromNDC(ray, x, y, inv!, depth);
+            classes.add(angle64(ray.direction, want.direction), input);
+            expect(fromCamera(ray2, x, y, view, proj, depth)).toBe(ray2);
+            expectNoNaN(ray2.direction, 'direction');
+            camera.add(angle64(ray2.direction, want.direction), input);
+            if (want.tMax === Infinity) expect(ray2.tMax).toBe(Infinity);
+          }
+        }
+        camera.expectAtMost(3e-7, `${regime}: fromCamera angle error`);
+        // the measurement separates the two paths: the float32 inverse is the larger error
+        expect(classes.value, 'classes path worst angle error').toBeGreaterThan(camera.value);
+        const inputs = `${CAMERAS} cameras × 17 NDC points, ${regime}`;
+        const metric = 'direction angle error, radians (vs the camera in float64)';
+        report({ module: 'ray', fn: 'fromCamera', inputs, metric: `${metric}; Mat4 view and projection`, worst: camera.value, samples: camera.count, bound: 3e-7 });
+        report({ module: 'ray', fn: 'fromNDC, Mat4 classes path', inputs, metric: `${metric}; Mat4 view-projection (multiply), Mat4 inverse (invert), then fromNDC`, worst: classes.value, samples: classes.count });
+      });
+    }
+  }
+
+  it('any storage of the same matrices gives the same ray bit for bit: Mat4, Float32Array, Float64Array, number[]', () => {
+    const rng = new Rng(2510);
+    for (let c = 0; c < 50; c++) {
+      const cam = randomFrustumCamera(rng, c % 2 === 1);
+      const view = mat4.lookAt(new Mat4(), cam.eye, cam.target, cam.up), proj = projectionOf('ZO', cam);
+      const want = fromCamera(new Ray(), 0.25, -0.5, view, proj, 'ZO')!;
+      for (const [v, p] of [[Float32Array.from(view), Float32Array.from(proj)], [Float64Array.from(view), Float64Array.from(proj)], [Array.from(view), Array.from(proj)]] as const) {
+        expect(fromCamera(new Ray(), 0.25, -0.5, v, p, 'ZO')!.data).toEqual(want.data);
+      }
+    }
+  });
+
+  it('a singular projection · view gives null and leaves out untouched; depth defaults to NO; an unknown depth is a RangeError', () => {
+    const view = mat4.lookAt(new Float32Array(16), [1, 2, 3], [0, 0, 0], [0, 1, 0]);
+    const flat = mat4.perspective(new Float32Array(16), 1, 1, 0.1, 100);
+    flat[5] = 0; // every point to y = 0
+    const out = new Ray([1, 2, 3], [4, 5, 6], 7);
+    expect(fromCamera(out, 0, 0, view, flat)).toBeNull();
+    expect(Array.from(out.data)).toEqual([1, 2, 3, 4, 5, 6, 7]);
+    const proj = mat4.perspective(new Float32Array(16), 1, 1, 0.1, 100);
+    expect(fromCamera(new Ray(), 0.1, 0.2, view, proj)!.data).toEqual(fromCamera(new Ray(), 0.1, 0.2, view, proj, 'NO')!.data);
+    expect(() => fromCamera(new Ray(), 0, 0, view, proj, 'GL' as DepthConvention)).toThrow(/ray\.fromCamera: depth must be/);
+    expect(() => fromCamera(new Ray(), 0, 0, view, flat, 'GL' as DepthConvention)).toThrow(RangeError);
   });
 });
