@@ -12,10 +12,12 @@ import { do_not_optimize } from 'mitata';
 import { mat4 as glMat4, vec3 as glVec3 } from 'gl-matrix';
 import { mat4 as wMat4 } from 'wgpu-matrix';
 import * as rm from '../src/core/mat4.js';
-import { Ray, fromNDC } from '../src/geometry/ray.js';
+import { Mat4 } from '../src/core/mat4.js';
+import { Ray, fromCamera, fromNDC } from '../src/geometry/ray.js';
 import type { DepthConvention } from '../src/geometry/ray.js';
 import { Rng } from '../test/oracle/rng.js';
-import { angle64, pickRay64, randomCamera, type Camera64 } from '../test/oracle/camera.js';
+import { angle64, pickRay64, randomCamera, type Camera64, type Ray64 } from '../test/oracle/camera.js';
+import { frustumPickRay64, randomFrustumCamera, type FrustumCamera64 } from '../test/oracle/picking.js';
 import { POOL, type SpeedCase } from './harness.js';
 import { Errors, Rate, type Accuracy, type AccuracyOptions } from './stats.js';
 import type { Family } from './family.js';
@@ -167,8 +169,14 @@ function depthAccuracy(opts: AccuracyOptions): Accuracy[] {
 interface PickCase {
   regime: string;
   depth: DepthConvention;
-  cam: Camera64;
+  /** the camera's ray in float64 through NDC (x, y) */
+  want: (x: number, y: number) => Ray64;
+  view: Float32Array;
+  projection: Float32Array;
   vp: Float32Array;
+  /** the same matrices as the classes give them: Mat4 view, Mat4 projection */
+  mat4View: Mat4;
+  mat4Projection: Mat4;
 }
 
 function projection(depth: DepthConvention, cam: Camera64): Float32Array {
@@ -185,15 +193,47 @@ function projection(depth: DepthConvention, cam: Camera64): Float32Array {
 }
 
 
+const FLIP_Z = /*@__PURE__*/ Float64Array.of(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, -1, 0, 0, 0, 1, 1);
+
+/** The projection of a (possibly off-axis) perspective camera; off-axis reverse-Z is z → w − z of frustumZO. */
+function frustumProjection(depth: DepthConvention, cam: FrustumCamera64): Float32Array {
+  const P = new Float32Array(16);
+  const { left: l, right: r, bottom: b, top: t, near: n, far: f } = cam;
+  if (cam.symmetric) {
+    if (depth === 'NO') rm.perspective(P, cam.fovy, cam.aspect, n, f);
+    else if (depth === 'ZO') rm.perspectiveZO(P, cam.fovy, cam.aspect, n, f);
+    else rm.perspectiveReverseZ(P, cam.fovy, cam.aspect, n, f);
+  } else if (depth === 'NO') rm.frustum(P, l, r, b, t, n, f);
+  else if (depth === 'ZO') rm.frustumZO(P, l, r, b, t, n, f);
+  else rm.multiply(P, FLIP_Z, rm.frustumZO(new Float64Array(16), l, r, b, t, n, f));
+  return P;
+}
+
+function pickCase(regime: string, depth: DepthConvention, eye: ArrayLike<number>, target: ArrayLike<number>, up: ArrayLike<number>, P: Float32Array, want: (x: number, y: number) => Ray64): PickCase {
+  const view = rm.lookAt(new Float32Array(16), eye, target, up);
+  return { regime, depth, want, view, projection: P, vp: rm.multiply(new Float32Array(16), P, view), mat4View: Mat4.from(view), mat4Projection: Mat4.from(P) };
+}
+
+/**
+ * The picking cameras: per depth convention, random perspective (finite and infinite far) and
+ * orthographic cameras (near 0.01–1), and perspective cameras with near 0.01–0.1 and far 10^3–10^6
+ * or infinite, symmetric and off-axis.
+ */
 export function pickCases(rng: Rng, n: number): PickCase[] {
   const out: PickCase[] = [];
-  const V = new Float32Array(16);
   for (const depth of ['NO', 'ZO', 'reverseZ'] as const) {
     for (const kind of ['perspective', 'perspective ∞', 'ortho'] as const) {
       for (let i = 0; i < n; i++) {
         const cam = randomCamera(rng, kind);
-        rm.lookAt(V, cam.eye, cam.target, cam.up);
-        out.push({ regime: `${depth}, ${kind === 'perspective' ? 'finite far' : kind === 'perspective ∞' ? 'infinite far' : 'ortho'}`, depth, cam, vp: rm.multiply(new Float32Array(16), projection(depth, cam), V) });
+        const regime = `${depth}, ${kind === 'perspective' ? 'finite far' : kind === 'perspective ∞' ? 'infinite far' : 'ortho'}`;
+        out.push(pickCase(regime, depth, cam.eye, cam.target, cam.up, projection(depth, cam), (x, y) => pickRay64(cam, x, y)));
+      }
+    }
+    for (const offAxis of [false, true]) {
+      for (let i = 0; i < n; i++) {
+        const cam = randomFrustumCamera(rng, offAxis);
+        const regime = `${depth}, ${offAxis ? 'off-axis' : 'symmetric'}, near 0.01–0.1, far 10^3–∞`;
+        out.push(pickCase(regime, depth, cam.eye, cam.target, cam.up, frustumProjection(depth, cam), (x, y) => frustumPickRay64(cam, x, y)));
       }
     }
   }
@@ -201,6 +241,8 @@ export function pickCases(rng: Rng, n: number): PickCase[] {
 }
 
 const NAIVE = 'gl-matrix invert + 2 transformMat4 + normalize';
+const CLASSES = 'raymath Mat4 multiply + Mat4 invert + fromNDC (classes path)';
+const FROM_CAMERA = 'raymath fromCamera';
 const nearP = /*@__PURE__*/ new Float32Array(3), farP = /*@__PURE__*/ new Float32Array(3);
 const glInv = /*@__PURE__*/ new Float32Array(16);
 
@@ -218,6 +260,7 @@ function pickAccuracy(opts: AccuracyOptions): Accuracy[] {
   const methods: [string, string, (c: PickCase, x: number, y: number, zn: number, zf: number) => ArrayLike<number>][] = [];
   const ray = new Ray(), ray64 = { origin: new Float64Array(3), direction: new Float64Array(3), tMax: 0 };
   const inv32 = new Float32Array(16), inv64 = new Float64Array(16), d = new Float32Array(3);
+  let invMat4: Mat4 | null = null;
   let cached: PickCase | null = null;
   const prepare = (c: PickCase) => {
     if (cached === c) return;
@@ -225,10 +268,14 @@ function pickAccuracy(opts: AccuracyOptions): Accuracy[] {
     rm.invert(inv32, c.vp);
     rm.invert(inv64, c.vp);
     glMat4.invert(glInv, c.vp);
+    // what the classes give: a Mat4 view-projection and its Mat4 inverse
+    invMat4 = c.mat4Projection.clone().multiply(c.mat4View).invert();
   };
   methods.push(['raymath invert + fromNDC', 'raymath', (c, x, y) => { prepare(c); return fromNDC(ray, x, y, inv32, c.depth).direction; }]);
   methods.push(['raymath invert (Float64Array) + fromNDC', 'raymath', (c, x, y) => { prepare(c); return fromNDC(ray64, x, y, inv64, c.depth).direction; }]);
   methods.push([NAIVE, 'gl-matrix', (c, x, y, zn, zf) => { prepare(c); return naivePick(d, x, y, glInv, zn, zf); }]);
+  methods.push([CLASSES, 'raymath', (c, x, y) => { prepare(c); return invMat4 === null ? [NaN, NaN, NaN] : fromNDC(ray, x, y, invMat4, c.depth).direction; }]);
+  methods.push([FROM_CAMERA, 'raymath', (c, x, y) => fromCamera(ray, x, y, c.mat4View, c.mat4Projection, c.depth)?.direction ?? [NaN, NaN, NaN]]);
   const regimes = [...new Set(cases.map((c) => c.regime))];
   const rows: Accuracy[] = [];
   for (const [method, lib, f] of methods) {
@@ -242,7 +289,7 @@ function pickAccuracy(opts: AccuracyOptions): Accuracy[] {
           const got = f(c, x, y, zn, zf);
           let finite = true;
           for (let k = 0; k < 3; k++) if (!Number.isFinite(got[k])) finite = false;
-          e.add(finite ? angle64(got, pickRay64(c.cam, x, y).direction) : NaN);
+          e.add(finite ? angle64(got, c.want(x, y).direction) : NaN);
         }
       }
       rows.push(e.summary(PICKING, method, lib, regime, metric));
@@ -258,14 +305,17 @@ function speed(): SpeedCase[] {
   const fov: number[] = [], asp: number[] = [], E: Float32Array[] = [], T: Float32Array[] = [], U: Float32Array[] = [];
   const X: number[] = [], Y: number[] = [];
   const base = pickCases(rng, 1).find((c) => c.regime === 'ZO, finite far')!;
-  const vp: Float32Array[] = [], inv: Float32Array[] = [];
+  const vp: Float32Array[] = [], inv: Float32Array[] = [], views: Float32Array[] = [];
+  const baseP = base.projection;
   for (let i = 0; i < POOL; i++) {
     fov.push(rng.range(0.5, 1.5)); asp.push(rng.range(0.5, 2));
     E.push(rng.vec3(-10, 10)); T.push(rng.vec3(-10, 10)); U.push(Float32Array.of(0, 1, 0));
     X.push(rng.range(-1, 1)); Y.push(rng.range(-1, 1));
-    const m = Float32Array.from(base.vp);
+    const v = Float32Array.from(base.view);
     // a different camera position per input, same projection
-    m[12] += rng.range(-1, 1); m[13] += rng.range(-1, 1);
+    v[12] += rng.range(-1, 1); v[13] += rng.range(-1, 1);
+    views.push(v);
+    const m = rm.multiply(new Float32Array(16), base.projection, v);
     vp.push(m);
     inv.push(rm.invert(new Float32Array(16), m)!);
   }
@@ -282,6 +332,7 @@ function speed(): SpeedCase[] {
 
     { op: 'ray.fromNDC (with invert)', method: 'mat4.invert + ray.fromNDC', lib: 'raymath', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) { rm.invert(out, vp[i]); fromNDC(ray, X[i], Y[i], out, 'ZO'); } do_not_optimize(ray); } },
     { op: 'ray.fromNDC (inverse given)', method: 'ray.fromNDC', lib: 'raymath', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) fromNDC(ray, X[i], Y[i], inv[i], 'ZO'); do_not_optimize(ray); } },
+    { op: 'ray.fromNDC (with invert)', method: 'ray.fromCamera', lib: 'raymath', calls: POOL, note: 'view and projection given; product and inverse in double', fn: () => { for (let i = 0; i < POOL; i++) fromCamera(ray, X[i], Y[i], views[i], baseP, 'ZO'); do_not_optimize(ray); } },
     { op: 'ray.fromNDC (with invert)', method: NAIVE, lib: 'gl-matrix', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) { glMat4.invert(out, vp[i]); naivePick(dir, X[i], Y[i], out, 0, 1); } do_not_optimize(dir); } },
     { op: 'ray.fromNDC (inverse given)', method: '2 transformMat4 + normalize', lib: 'gl-matrix', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) naivePick(dir, X[i], Y[i], inv[i], 0, 1); do_not_optimize(dir); } },
   ];
@@ -295,5 +346,6 @@ export const depthFamily: Family = {
   chart: [
     { family: PICKING, method: 'raymath invert + fromNDC', time: { op: 'ray.fromNDC (with invert)', lib: 'raymath', method: 'mat4.invert + ray.fromNDC' } },
     { family: PICKING, method: NAIVE, time: { op: 'ray.fromNDC (with invert)', lib: 'gl-matrix', method: NAIVE } },
+    { family: PICKING, method: FROM_CAMERA, time: { op: 'ray.fromNDC (with invert)', lib: 'raymath', method: 'ray.fromCamera' } },
   ],
 };
