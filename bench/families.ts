@@ -11,6 +11,7 @@ import { animateFamily } from './animate.js';
 import { batchFamily } from './batch.js';
 import { eulerFamily } from './euler.js';
 import { depthFamily } from './depth.js';
+import { largeWorldFamily } from './largeworld.js';
 import { triangleFamily } from './triangle.js';
 import { simdFamily } from './simd.js';
 import { cullingFamily } from './culling.js';
@@ -28,6 +29,7 @@ export const FAMILIES: readonly Family[] = [
   eulerFamily,
   animateFamily,
   depthFamily,
+  largeWorldFamily,
   cullingFamily,
   triangleFamily,
 ];

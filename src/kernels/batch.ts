@@ -410,11 +410,21 @@ export function splitHighLow<T extends NumArray>(outHigh: T, outLow: NumArray, p
   const n = 3 * checkCount('batch.splitHighLow', count, a < b ? a : b);
   // keep in sync with src/core/vec3.ts:splitHighLow (test/kernels/batch.test.ts
   // "splitHighLow = vec3.splitHighLow per element", bit for bit)
+  // the guard moved out of the loop: `finite` stays 0 unless some high is ±Infinity or NaN, and
+  // then a second pass sets low = 0 where high is not finite (read back from outHigh: in place safe)
+  let finite = 0;
   for (let i = 0; i < n; i++) {
     const v = points[i];
     const h = Math.fround(v);
     outHigh[i] = h;
-    outLow[i] = h - h === 0 ? Math.fround(v - h) : 0;
+    outLow[i] = Math.fround(v - h);
+    finite += h - h;
+  }
+  if (finite !== 0) {
+    for (let i = 0; i < n; i++) {
+      const h = outHigh[i];
+      if (h - h !== 0) outLow[i] = 0;
+    }
   }
   return outHigh;
 }

@@ -322,5 +322,10 @@ describe('batch.splitHighLow', () => {
     const inPlace = Float64Array.from(pts.subarray(0, 6)), low = new Float64Array(6);
     batch.splitHighLow(inPlace, low, inPlace);
     for (let i = 0; i < 6; i++) expect(inPlace[i] + low[i]).toBe(Math.fround(pts[i]) + Math.fround(pts[i] - Math.fround(pts[i])));
+    // low written over the points, non-finite highs among them: the guard still sees each high
+    const over = Float64Array.of(1e39, 0.1, -Infinity, NaN, 6378137.3, -1e300), high = new Float64Array(6);
+    batch.splitHighLow(high, over, over);
+    expect(Array.from(high)).toEqual([Infinity, Math.fround(0.1), -Infinity, NaN, Math.fround(6378137.3), -Infinity]);
+    expect(Array.from(over)).toEqual([0, Math.fround(0.1 - Math.fround(0.1)), 0, 0, Math.fround(6378137.3 - Math.fround(6378137.3)), 0]);
   });
 });

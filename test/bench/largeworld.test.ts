@@ -1,0 +1,91 @@
+/**
+ * The large-world family measures what it claims: the scene puts a point about 1 m in front of an
+ * eye at the given distance, inside the viewport; the pixel oracle agrees with a float64 pipeline;
+ * the naive float32 pipeline's error grows with the distance while relative-to-eye and the
+ * high/low split stay at the float32 floor; the timed baselines compute the same thing; the figure
+ * is self-describing and drawn with readable text.
+ */
+import { describe, expect, it } from 'vitest';
+import * as mat4 from '../../src/core/mat4.js';
+import * as batch from '../../src/kernels/batch.js';
+import { F64, METHODS, NAIVE, RTE, SPLIT, distances, glRelativeToEye, largeWorldFamily, largeWorldFigure, pixelOf, pixelWant, plainSplit, scene } from '../../bench/largeworld.js';
+import { lineChartSpec, renderSvg } from '../../bench/figure.js';
+import { Rng } from '../oracle/rng.js';
+import { VIEWPORT } from '../oracle/largeworld.js';
+import { ulpError } from '../oracle/ulp.js';
+
+describe('large world family', () => {
+  it('each scene has its point 0.4–1.6 m in front of the eye at the given distance, inside the viewport', () => {
+    const rng = new Rng(3);
+    for (const d of [1, 1e3, 6.4e6, 1e8]) {
+      for (let i = 0; i < 50; i++) {
+        const s = scene(rng, d);
+        expect(Math.hypot(s.eye[0], s.eye[1], s.eye[2]) / d).toBeCloseTo(1, 6);
+        let depth = 0;
+        for (let k = 0; k < 3; k++) depth += (s.origin[k] - s.eye[k] + s.local[k]) * s.forward[k];
+        expect(depth).toBeGreaterThan(0.4);
+        expect(depth).toBeLessThan(1.6);
+        const [px, py] = pixelWant(s);
+        expect(px > 0 && px < VIEWPORT.width && py > 0 && py < VIEWPORT.height, `pixel ${px}, ${py}`).toBe(true);
+      }
+    }
+  });
+
+  it('near the origin every pipeline lands on the oracle pixel (float32 pipelines within 1e-3 px, float64 within 1e-9)', () => {
+    const rng = new Rng(4);
+    for (let i = 0; i < 100; i++) {
+      const s = scene(rng, 1);
+      const want = pixelWant(s);
+      for (const m of METHODS) {
+        const got = pixelOf(m, s);
+        expect(Math.hypot(got[0] - want[0], got[1] - want[1]), m).toBeLessThan(m === F64 ? 1e-9 : 1e-3);
+      }
+    }
+  });
+
+  it('the naive error grows with the distance (over 10 px at 6.4·10^6 m); relative-to-eye and the split stay under 1e-3 px at every distance', () => {
+    const fig = largeWorldFigure(8, 1);
+    const line = (name: string) => fig.series.find((s) => s.name === name)!.points;
+    expect(line(NAIVE).length).toBe(distances().length);
+    const at = (name: string, d: number) => line(name).find((p) => Math.abs(Math.log10(p.x / d)) < 0.051)!.y;
+    expect(at(NAIVE, 6.4e6)).toBeGreaterThan(10);
+    expect(at(NAIVE, 1e6) / at(NAIVE, 1e2)).toBeGreaterThan(1e3);
+    for (const name of [RTE, SPLIT]) for (const p of line(name)) expect(p.y, `${name} at ${p.x} m`).toBeLessThan(1e-3);
+    for (const p of line(F64)) expect(p.y, `float64 at ${p.x} m`).toBeLessThan(1e-3);
+  });
+
+  it('the timed baselines compute what the raymath cases compute', () => {
+    const rng = new Rng(5);
+    const out = new Float32Array(16), ours = new Float32Array(16), t = new Float64Array(16);
+    for (let i = 0; i < 200; i++) {
+      const s = scene(rng, 6.4e6);
+      const m = Float64Array.from(rng.affine());
+      m[12] = s.origin[0]; m[13] = s.origin[1]; m[14] = s.origin[2];
+      glRelativeToEye(out, t, m, s.eye.map((v) => -v));
+      mat4.relativeToEye(ours, m, s.eye);
+      for (let k = 0; k < 16; k++) expect(ulpError(out[k], ours[k]), `element ${k}`).toBeLessThanOrEqual(1);
+    }
+    const pts = new Float64Array(300).map(() => 6.4e6 * (rng.next() - 0.5) + rng.next());
+    const h1 = new Float32Array(300), l1 = new Float32Array(300), h2 = new Float32Array(300), l2 = new Float32Array(300);
+    plainSplit(h1, l1, pts);
+    batch.splitHighLow(h2, l2, pts);
+    expect(Array.from(h1)).toEqual(Array.from(h2));
+    expect(Array.from(l1)).toEqual(Array.from(l2));
+  });
+
+  it('accuracy rows per distance band and method, and a figure with text of 12 px or more', async () => {
+    const rows = largeWorldFamily.accuracy({ n: 500, seed: 1 });
+    expect(new Set(rows.map((r) => r.method))).toEqual(new Set(METHODS));
+    const earth = rows.filter((r) => r.regime.includes('Earth'));
+    expect(earth.find((r) => r.method === NAIVE)!.max).toBeGreaterThan(10);
+    expect(earth.find((r) => r.method === RTE)!.max).toBeLessThan(1e-3);
+    const fig = largeWorldFigure(2, 1);
+    expect(fig.x.scale).toBe('log');
+    expect(fig.y.scale).toBe('log');
+    expect(fig.x.unit && fig.y.unit && fig.title).toBeTruthy();
+    const svg = await renderSvg(lineChartSpec(fig));
+    const sizes = [...svg.matchAll(/font-size="(\d+(?:\.\d+)?)px"/g)].map((m) => Number(m[1]));
+    expect(sizes.length).toBeGreaterThan(10);
+    expect(Math.min(...sizes)).toBeGreaterThanOrEqual(12);
+  });
+});
