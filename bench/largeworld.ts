@@ -146,7 +146,8 @@ export function largeWorldFigure(perDistance = 16, seed = 1): Figure {
 /** Distance bands of the accuracy rows (the Earth radius, 6.4·10^6 m, has its own). */
 export const REGIMES: [string, number, number][] = [
   ['eye 1–10^2 m from the origin', 1, 1e2],
-  ['eye 10^2–10^4 m', 1e2, 1e4],
+  ['eye 10^2–10^3 m', 1e2, 1e3],
+  ['eye 10^3–10^4 m', 1e3, 1e4],
   ['eye 10^4–10^6 m', 1e4, 1e6],
   ['eye at the Earth radius, 6.4·10^6 m', 6.378137e6, 6.378137e6],
   ['eye 10^6–10^8 m', 1e6, 1e8],

@@ -11,7 +11,10 @@ import * as batch from '../../src/kernels/batch.js';
 import { F64, METHODS, NAIVE, RTE, SPLIT, distances, glRelativeToEye, largeWorldFamily, largeWorldFigure, pixelOf, pixelWant, plainSplit, scene } from '../../bench/largeworld.js';
 import { lineChartSpec, renderSvg } from '../../bench/figure.js';
 import { Rng } from '../oracle/rng.js';
-import { VIEWPORT } from '../oracle/largeworld.js';
+import { VIEWPORT, clipToPixel, exactDifference, pixel64, shaderTransform } from '../oracle/largeworld.js';
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { root } from '../../scripts/modules.js';
 import { ulpError } from '../oracle/ulp.js';
 
 describe('large world family', () => {
@@ -87,5 +90,65 @@ describe('large world family', () => {
     const sizes = [...svg.matchAll(/font-size="(\d+(?:\.\d+)?)px"/g)].map((m) => Number(m[1]));
     expect(sizes.length).toBeGreaterThan(10);
     expect(Math.min(...sizes)).toBeGreaterThanOrEqual(12);
+  });
+});
+
+describe("README's large-world example (scripts/readme/largeworld.md)", () => {
+  const template = readFileSync(join(root, 'scripts/readme/largeworld.md'), 'utf8');
+  const code = /```ts\n([\s\S]*?)```/.exec(template)![1];
+
+  /** Runs the example's code with its raymath imports bound to src; returns its constants. */
+  function runExample(): Record<string, Float32Array | Float64Array | number[]> {
+    const body = code.replace(/^import .*$/m, '');
+    const names = ['naiveModel', 'naiveView', 'rteModel', 'rteView', 'model', 'eye', 'building', 'toBuilding'];
+    return new Function('fromTranslation', 'lookAt', 'relativeToEye', `${body}\nreturn { ${names.join(', ')} };`)(mat4.fromTranslation, mat4.lookAt, mat4.relativeToEye);
+  }
+
+  /** Pixel of the building's local point through float32 model, view and projection, as a shader computes it. */
+  function draw(model: ArrayLike<number>, view: ArrayLike<number>, local: number[]): [number, number] {
+    const proj = mat4.perspective(new Float32Array(16), VIEWPORT.fovy, VIEWPORT.width / VIEWPORT.height, 0.1, 1e4);
+    const w = shaderTransform(model, local[0], local[1], local[2]);
+    const e = shaderTransform(view, w[0], w[1], w[2]);
+    return clipToPixel(shaderTransform(proj, e[0], e[1], e[2]));
+  }
+
+  it('imports only what it uses from raymath/mat4, and the relative-to-eye drawing lands on the right pixel where the naive one does not', () => {
+    expect(code).toMatch(/^import \{ fromTranslation, lookAt, relativeToEye \} from 'raymath\/mat4';$/m);
+    const ex = runExample();
+    const up = [0, 0, 1];
+    let naive = 0, rte = 0;
+    for (const local of [[0, 0, 0], [5, 5, 10], [-5, 3, 20], [2, -4, 1]]) {
+      const rel = [0, 1, 2].map((k) => exactDifference(ex.building[k], ex.eye[k]) + local[k]);
+      const want = pixel64(rel, [0, 0, 0], ex.toBuilding, up);
+      const a = draw(ex.naiveModel, ex.naiveView, local), b = draw(ex.rteModel, ex.rteView, local);
+      naive = Math.max(naive, Math.hypot(a[0] - want[0], a[1] - want[1]));
+      rte = Math.max(rte, Math.hypot(b[0] - want[0], b[1] - want[1]));
+    }
+    expect(naive).toBeGreaterThan(1);
+    expect(rte).toBeLessThan(1e-3);
+  });
+
+  it('as the camera orbits the building, the naive image jumps and the relative-to-eye image moves smoothly', () => {
+    const building = Float64Array.of(6378137, 0, 0), model = mat4.fromTranslation(new Float64Array(16), building);
+    const up = [0, 0, 1], local = [5, 5, 10];
+    const track = (rteWay: boolean): [number, number][] => {
+      const out: [number, number][] = [];
+      for (let i = 0; i < 200; i++) {
+        const a = (i / 200) * 0.2; // 0.2 rad of the orbit, 50 m from the building
+        const eye = Float64Array.of(building[0] + 50 * Math.cos(a), 50 * Math.sin(a), 20);
+        if (rteWay) {
+          const v = mat4.lookAt(new Float32Array(16), [0, 0, 0], [building[0] - eye[0], -eye[1], -eye[2]], up);
+          out.push(draw(mat4.relativeToEye(new Float32Array(16), model, eye), v, local));
+        } else {
+          out.push(draw(Float32Array.from(model), mat4.lookAt(new Float32Array(16), eye, building, up), local));
+        }
+      }
+      return out;
+    };
+    // the largest jump between consecutive frames against the smallest: a smooth path has no outlier steps
+    const steps = (t: [number, number][]) => t.slice(1).map((p, i) => Math.hypot(p[0] - t[i][0], p[1] - t[i][1]));
+    const rte = steps(track(true)), naive = steps(track(false));
+    expect(Math.max(...rte) / Math.min(...rte)).toBeLessThan(1.5);
+    expect(Math.max(...naive)).toBeGreaterThan(5 * Math.max(...rte));
   });
 });
