@@ -431,13 +431,12 @@ export function triangleNormal<T extends NumArray>(out: T, a: ReadonlyNumArray, 
 }
 
 /**
- * A double vector `v` as two float32 vectors whose sum is `v` to about 2^-48 relative (the pair a
- * shader adds back as an emulated double, e.g. a world position relative to a high/low eye):
- * `high = fround(v)`, `low = fround(v − high)` per component, both rounded even into a Float64Array.
- * |high + low − v| ≤ max(2^-48·|v|, 2^-150); exact (low = 0) when v is a float32. A high that is not
- * finite (NaN, ±Infinity, or a finite v beyond the float32 range) gives low = 0, never NaN from
- * finite input. `outHigh` and `outLow` may alias `v` (not each other). Cf. Cozzi & Ring, 3D Engine
- * Design for Virtual Globes (2011), ch. 5 (GPU relative to eye, DSFUN90's double-single encoding).
+ * A double vector as the float32 pair a shader adds back (`high + low`, e.g. a world position and a
+ * split eye): `high = fround(v)`, `low = fround(v − high)` per component, rounded even into a
+ * Float64Array. |high + low − v| ≤ max(2^-48·|v|, 2^-150); low = 0 when v is a float32, and when
+ * high is not finite (NaN, ±Infinity, a v beyond float32), so finite input never gives NaN.
+ * `outHigh` or `outLow` may alias `v`. Cf. Cozzi & Ring, 3D Engine Design for Virtual Globes
+ * (2011), ch. 5 (GPU relative to eye, DSFUN90's double-single encoding).
  * @returns `outHigh`
  */
 export function splitHighLow<T extends NumArray>(outHigh: T, outLow: NumArray, v: ReadonlyNumArray): T {

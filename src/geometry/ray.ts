@@ -354,14 +354,12 @@ const CAMERA_INV = /*@__PURE__*/ new Float64Array(16);
 
 /**
  * The picking ray through the NDC point `(x, y)` of the camera `projection · view`, as {@link fromNDC}
- * gives it for that camera's inverse, with the product and the inverse taken in double inside
- * (`mat4.multiply` and `mat4.invert` into Float64Arrays), whatever the matrices' storage (`Mat4`,
- * Float32Array, Float64Array, number[]): the accuracy of the double path, no float32 inverse in between.
- * A far plane counts as infinite only when its w is within 2^-40 (not 2^-22) of the w row, so a
- * finite far plane of a float32 projection stays finite. No allocation. `null`, `out` untouched, when the
- * product is numerically singular (`mat4.invert`'s rule), as `mat4.invert` does.
+ * gives it, with the product and its inverse taken in double inside (module scratch, no allocation),
+ * whatever the matrices' storage (`Mat4`, Float32Array, Float64Array, number[]). The far plane is
+ * infinite only when its w is within 2^-40 (not 2^-22) of the w row, so a finite far plane of a
+ * float32 projection stays finite. A numerically singular product (`mat4.invert`'s rule) gives `null`.
  * @throws RangeError if `depth` is not `'NO'`, `'ZO'` or `'reverseZ'`.
- * @returns `out`, or `null` when `projection · view` is singular
+ * @returns `out`, or `null` (with `out` untouched) when `projection · view` is singular
  */
 export function fromCamera<T extends MutableRayLike>(out: T, x: number, y: number, view: ReadonlyNumArray, projection: ReadonlyNumArray, depth: DepthConvention = 'NO'): T | null {
   if (depth !== 'NO' && depth !== 'ZO' && depth !== 'reverseZ') {

@@ -21,8 +21,8 @@ import { Vec3 } from '../../src/core/vec3.js';
 const SEED = 20261218;
 const RUNS = 120;
 
-/** Argument kinds: arrays of 2, 3, 4, 9 or 16 float32 values, or a float32 scalar ('s'), an angle ('a', |x| ≤ 1e4), an order ('o'). */
-type Kind = 2 | 3 | 4 | 9 | 16 | 's' | 'a' | 'o';
+/** Argument kinds: arrays of 2, 3, 4, 9, 12 or 16 float32 values, or a float32 scalar ('s'), an angle ('a', |x| ≤ 1e4), an order ('o'). */
+type Kind = 2 | 3 | 4 | 9 | 12 | 16 | 's' | 'a' | 'o';
 interface Fn {
   name: string;
   outs: number[]; // lengths of the out arguments, which come first
@@ -56,6 +56,7 @@ add('vec3.transformQuat', [3], [3, 4], O(vec3.transformQuat));
 add('vec3.orthonormalBasis', [3, 3], [3], O(vec3.orthonormalBasis));
 add('vec3.triangleNormal', [3], [3, 3, 3], O(vec3.triangleNormal));
 add('vec3.divideByW', [3], ['s', 's', 's', 's'], O(vec3.divideByW));
+add('vec3.splitHighLow', [3, 3], [3], O(vec3.splitHighLow));
 for (const n of ['dot', 'length', 'lengthSq', 'distance', 'distanceSq', 'angle'] as const) add(`vec3.${n}`, [], [3, 3], O(vec3[n]));
 // mat3
 for (const n of ['multiply'] as const) add(`mat3.${n}`, [9], [9, 9], O(mat3[n]));
@@ -63,6 +64,8 @@ for (const n of ['copy', 'transpose', 'cofactor', 'invert'] as const) add(`mat3.
 add('mat3.fromMat4', [9], [16], O(mat3.fromMat4));
 add('mat3.fromQuat', [9], [4], O(mat3.fromQuat));
 add('mat3.fromScaling', [9], [3], O(mat3.fromScaling));
+add('mat3.toMat3x3f', [12], [9], O(mat3.toMat3x3f));
+add('mat3.fromMat3x3f', [9], [12], O(mat3.fromMat3x3f));
 add('mat3.determinant', [], [9], O(mat3.determinant));
 // mat4
 for (const n of ['multiply', 'multiplyAffine'] as const) add(`mat4.${n}`, [16], [16, 16], O(mat4[n]));
@@ -84,6 +87,7 @@ add('mat4.decompose', [4, 3, 3], [16], O(mat4.decompose));
 add('mat4.lookAt', [16], [3, 3, 3], O(mat4.lookAt));
 add('mat4.normalMatrix', [9], [16], O(mat4.normalMatrix));
 add('mat4.determinant', [], [16], O(mat4.determinant));
+add('mat4.relativeToEye', [16], [16, 3], O(mat4.relativeToEye));
 // quat
 for (const n of ['multiply'] as const) add(`quat.${n}`, [4], [4, 4], O(quat[n]));
 for (const n of ['copy', 'conjugate', 'invert', 'normalize'] as const) add(`quat.${n}`, [4], [4], O(quat[n]));
