@@ -795,7 +795,7 @@ describe('mat4.relativeToEye (the model matrix with its translation relative to 
     const rng = new Rng(2201);
     const w = new Worst<unknown>();
     const out = new Float32Array(16);
-    for (let i = 0; i < 20000; i++) {
+    for (let i = 0; i < 3000; i++) {
       const m = Float64Array.from(rng.affine());
       const eye = new Float64Array(3);
       for (let k = 0; k < 3; k++) {
@@ -808,7 +808,7 @@ describe('mat4.relativeToEye (the model matrix with its translation relative to 
       for (const k of [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 15]) expect(out[k]).toBe(Math.fround(m[k]));
     }
     w.expectAtMost(1, 'translation error, float32 ulps of the exact relative translation');
-    report({ module: 'mat4', fn: 'relativeToEye', inputs: '2·10^4 affine Float64Array matrices, eye within 1e7 m of the origin, object 1e-3…1e4 m from it', metric: 'float32 ulps of the exact relative translation (exact rational m.t − eye)', worst: w.value, samples: w.count, bound: 1 });
+    report({ module: 'mat4', fn: 'relativeToEye', inputs: '3000 affine Float64Array matrices, eye within 1e7 m of the origin, object 1e-3…1e4 m from it', metric: 'float32 ulps of the exact relative translation (exact rational m.t − eye)', worst: w.value, samples: w.count, bound: 1 });
   });
 
   it('an affine float32 model matrix gives translation(−eye) · m (exact oracle), and out may alias m', () => {

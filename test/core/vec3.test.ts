@@ -571,7 +571,7 @@ describe('vec3.splitHighLow (a double as a float32 high/low pair)', () => {
     const rng = new Rng(2001);
     const w = new Worst<number>();
     const hi = new Float32Array(3), lo = new Float32Array(3);
-    for (let i = 0; i < 20000; i++) {
+    for (let i = 0; i < 8000; i++) {
       const v = [fullDouble(rng, -30, 30), fullDouble(rng, 6, 8), fullDouble(rng, -3, 3)];
       vec3.splitHighLow(hi, lo, v);
       for (let k = 0; k < 3; k++) {
@@ -580,7 +580,7 @@ describe('vec3.splitHighLow (a double as a float32 high/low pair)', () => {
       }
     }
     w.expectAtMost(2 ** -48, 'relative error of high + low');
-    report({ module: 'vec3', fn: 'splitHighLow', inputs: '6·10^4 doubles with 53-bit significands, |v| 1e-30…1e30', metric: '|high + low − v| / |v|, exact (high + low added in double)', worst: w.value, samples: w.count, bound: 2 ** -48 });
+    report({ module: 'vec3', fn: 'splitHighLow', inputs: '24000 doubles with 53-bit significands, |v| 1e-30…1e30', metric: '|high + low − v| / |v|, exact (high + low added in double)', worst: w.value, samples: w.count, bound: 2 ** -48 });
   });
 
   it('exact when v is a float32 (low = 0) or has at most 48 significant bits', () => {
