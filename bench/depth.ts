@@ -17,7 +17,7 @@ import { Ray, fromCamera, fromNDC } from '../src/geometry/ray.js';
 import type { DepthConvention } from '../src/geometry/ray.js';
 import { Rng } from '../test/oracle/rng.js';
 import { angle64, pickRay64, randomCamera, type Camera64, type Ray64 } from '../test/oracle/camera.js';
-import { frustumPickRay64, randomFrustumCamera, type FrustumCamera64 } from '../test/oracle/picking.js';
+import { frustumPickRay64, randomFrustumCamera, randomNarrowOffAxisCamera, type FrustumCamera64 } from '../test/oracle/picking.js';
 import { POOL, type SpeedCase } from './harness.js';
 import { Errors, Rate, type Accuracy, type AccuracyOptions } from './stats.js';
 import type { Family } from './family.js';
@@ -216,8 +216,8 @@ function pickCase(regime: string, depth: DepthConvention, eye: ArrayLike<number>
 
 /**
  * The picking cameras: per depth convention, random perspective (finite and infinite far) and
- * orthographic cameras (near 0.01–1), and perspective cameras with near 0.01–0.1 and far 10^3–10^6
- * or infinite, symmetric and off-axis.
+ * orthographic cameras (near 0.01–1), perspective cameras with near 0.01–0.1 and far 10^3–10^6
+ * or infinite, symmetric and off-axis, and narrow views far off the axis (randomNarrowOffAxisCamera).
  */
 export function pickCases(rng: Rng, n: number): PickCase[] {
   const out: PickCase[] = [];
@@ -235,6 +235,11 @@ export function pickCases(rng: Rng, n: number): PickCase[] {
         const regime = `${depth}, ${offAxis ? 'off-axis' : 'symmetric'}, near 0.01–0.1, far 10^3–∞`;
         out.push(pickCase(regime, depth, cam.eye, cam.target, cam.up, frustumProjection(depth, cam), (x, y) => frustumPickRay64(cam, x, y)));
       }
+    }
+    for (let i = 0; i < n; i++) {
+      const cam = randomNarrowOffAxisCamera(rng);
+      const regime = `${depth}, narrow off-axis, near 0.001–1, eye within 10^3`;
+      out.push(pickCase(regime, depth, cam.eye, cam.target, cam.up, frustumProjection(depth, cam), (x, y) => frustumPickRay64(cam, x, y)));
     }
   }
   return out;

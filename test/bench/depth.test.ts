@@ -77,16 +77,16 @@ describe('picking ray accuracy rows', () => {
       expect(ours.max).toBeLessThan(2e-4);
     }
     // far/near up to 10^5 (the far plane stays finite for fromNDC's float32-inverse rule)
-    for (const a of rows.filter((r) => r.method === 'raymath invert (Float64Array) + fromNDC' && !r.regime.includes('near 0.01–0.1'))) {
+    for (const a of rows.filter((r) => r.method === 'raymath invert (Float64Array) + fromNDC' && !r.regime.includes('near 0.0'))) {
       expect(a.nonFinite).toBe(0);
       expect(a.max).toBeLessThan(3e-7);
     }
   });
 
-  it('fromCamera is within 3e-7 rad in every regime; the classes path is the float32 inverse, 100× worse on near 0.01–0.1 cameras', () => {
+  it('fromCamera is within 3e-7 rad in every regime; the classes path is the float32 inverse, 100× worse on cameras with near 0.01–0.1 and narrow off-axis views', () => {
     const of = (method: string) => rows.filter((a) => a.method === method);
     const camera = of('raymath fromCamera'), classes = of('raymath Mat4 multiply + Mat4 invert + fromNDC (classes path)');
-    expect(camera.length).toBe(15);
+    expect(camera.length).toBe(18);
     for (const a of camera) {
       expect(a.nonFinite, a.regime).toBe(0);
       expect(a.max, a.regime).toBeLessThan(3e-7);
@@ -94,7 +94,7 @@ describe('picking ray accuracy rows', () => {
     // Mat4's multiply and invert are the free functions: the classes path is the float32 pipeline, bit for bit
     const f32 = of('raymath invert + fromNDC');
     expect(classes.map((a) => [a.regime, a.max])).toEqual(f32.map((a) => [a.regime, a.max]));
-    const worst = (rs: typeof rows) => Math.max(...rs.filter((a) => a.regime.includes('near 0.01–0.1')).map((a) => a.max));
+    const worst = (rs: typeof rows) => Math.max(...rs.filter((a) => a.regime.includes('near 0.0')).map((a) => a.max));
     expect(worst(classes)).toBeGreaterThan(100 * worst(camera));
     // a Float64Array inverse through fromNDC takes a far plane beyond ~2^22 near distances for infinite
     expect(worst(of('raymath invert (Float64Array) + fromNDC'))).toBeGreaterThan(100 * worst(camera));

@@ -7,7 +7,7 @@ import { Rng } from '../oracle/rng.js';
 import { Worst, expectNoNaN } from '../oracle/assert.js';
 import { report } from '../oracle/report.js';
 import { angle64, inverse64, pickRay64, randomCamera, unproject64, type Camera64 } from '../oracle/camera.js';
-import { frustumPickRay64, randomFrustumCamera, type FrustumCamera64 } from '../oracle/picking.js';
+import { frustumPickRay64, randomFrustumCamera, randomNarrowOffAxisCamera, type FrustumCamera64 } from '../oracle/picking.js';
 
 type Kind = 'perspective' | 'perspective ∞' | 'ortho';
 const DEPTHS: DepthConvention[] = ['NO', 'ZO', 'reverseZ'];
@@ -240,6 +240,30 @@ describe('ray.fromCamera (the picking ray from the view and projection matrices 
       });
     }
   }
+
+  it('narrow off-axis views (eye within 10^3, near 0.001–1): fromCamera within 3e-7 rad, the classes path 100× worse', () => {
+    const rng = new Rng(2520);
+    const classes = new Worst(), camera = new Worst();
+    const ray = new Ray();
+    for (let c = 0; c < 3 * CAMERAS; c++) {
+      const cam = randomNarrowOffAxisCamera(rng);
+      const depth = DEPTHS[c % 3];
+      const view = mat4.lookAt(new Mat4(), cam.eye, cam.target, cam.up), proj = projectionOf(depth, cam);
+      const inv = proj.clone().multiply(view).invert();
+      for (const [x, y] of ndcPoints(rng)) {
+        const want = frustumPickRay64(cam, x, y);
+        if (inv !== null) classes.add(angle64(fromNDC(ray, x, y, inv, depth).direction, want.direction), { cam, x, y });
+        const r = fromCamera(ray, x, y, view, proj, depth);
+        expect(r, 'fromCamera of an invertible camera').not.toBeNull();
+        camera.add(angle64(r!.direction, want.direction), { cam, x, y, depth });
+      }
+    }
+    camera.expectAtMost(3e-7, 'narrow off-axis: fromCamera angle error');
+    expect(classes.value).toBeGreaterThan(100 * camera.value);
+    const inputs = `${3 * CAMERAS} narrow off-axis cameras (NO, ZO, reverse-Z) × 17 NDC points`;
+    report({ module: 'ray', fn: 'fromCamera', inputs, metric: 'direction angle error, radians (vs the camera in float64); Mat4 view and projection', worst: camera.value, samples: camera.count, bound: 3e-7 });
+    report({ module: 'ray', fn: 'fromNDC, Mat4 classes path', inputs, metric: 'direction angle error, radians (vs the camera in float64); Mat4 view-projection and inverse, then fromNDC', worst: classes.value, samples: classes.count });
+  });
 
   it('any storage of the same matrices gives the same ray bit for bit: Mat4, Float32Array, Float64Array, number[]', () => {
     const rng = new Rng(2510);

@@ -61,3 +61,23 @@ export function randomFrustumCamera(rng: Rng, offAxis: boolean): FrustumCamera64
     return { eye, target, up, left: cx - hx, right: cx + hx, bottom: cy - hy, top: cy + hy, near, far, symmetric: !offAxis, fovy, aspect };
   }
 }
+
+/**
+ * An adversarial off-axis camera: eye and target in [−10^3, 10^3]³, near log-uniform in
+ * [10^-3, 1], far 10–10^8 near distances or infinite, a window 10^-2–10 near distances wide and
+ * high whose centre sits up to 20 window sizes off the axis (a narrow view far to one side).
+ */
+export function randomNarrowOffAxisCamera(rng: Rng): FrustumCamera64 {
+  for (;;) {
+    const eye = rng.vec3(-1000, 1000), target = rng.vec3(-1000, 1000), up = rng.unitVec3();
+    const f = [target[0] - eye[0], target[1] - eye[1], target[2] - eye[2]];
+    const fl = Math.hypot(f[0], f[1], f[2]);
+    const sin = Math.hypot(f[1] * up[2] - f[2] * up[1], f[2] * up[0] - f[0] * up[2], f[0] * up[1] - f[1] * up[0]) / fl;
+    if (!(fl > 0.1 && sin > 0.1)) continue;
+    const near = Math.pow(10, rng.range(-3, 0));
+    const far = rng.next() < 0.5 ? Infinity : near * Math.pow(10, rng.range(1, 8));
+    const hx = near * Math.pow(10, rng.range(-2, 1)), hy = near * Math.pow(10, rng.range(-2, 1));
+    const cx = rng.range(-20, 20) * hx, cy = rng.range(-20, 20) * hy;
+    return { eye, target, up, left: cx - hx, right: cx + hx, bottom: cy - hy, top: cy + hy, near, far, symmetric: false, fovy: 0, aspect: 0 };
+  }
+}
