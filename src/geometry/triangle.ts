@@ -13,164 +13,9 @@
  */
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import type { RayLike } from './ray.js';
+import { rayTriangleEdges } from './watertight.js';
 
-// --- The watertight ray test ------------------------------------------------------------------
-
-// Unit roundoff of a double and pbrt-v4's γ(n) = n·u / (1 − n·u) (pbrt-v4 §6.8.1).
-const U = 2 ** -53;
-function gamma(n: number): number {
-  return (n * U) / (1 - n * U);
-}
-const GAMMA2 = /*@__PURE__*/ gamma(2), GAMMA3 = /*@__PURE__*/ gamma(3), GAMMA5 = /*@__PURE__*/ gamma(5);
-
-// Veltkamp's split constant 2^27 + 1 for Dekker's error-free product (no FMA in JS).
-const SPLIT = 134217729;
-
-// The rounding error of the double product `p = fl(x·y)`: x·y = p + error exactly (Dekker 1971).
-function productError(x: number, y: number, p: number): number {
-  let c = SPLIT * x;
-  const xh = c - (c - x), xl = x - xh;
-  c = SPLIT * y;
-  const yh = c - (c - y), yl = y - yh;
-  return xh * yh - p + xh * yl + xl * yh + xl * yl;
-}
-
-/**
- * `x1·y2 − x2·y1` with a correct sign: the difference of the two rounded products plus the
- * difference of their exact rounding errors. The watertight test's fallback when an edge function
- * rounds to 0. Internal.
- * @internal
- */
-export function exactSignDifference(x1: number, y2: number, x2: number, y1: number): number {
-  const p = x1 * y2, q = x2 * y1;
-  return p - q + (productError(x1, y2, p) - productError(x2, y1, q));
-}
-
-/**
- * The axis of the largest `|direction|` component (pbrt-v4's `MaxComponentIndex`; 2 for a zero or
- * NaN direction): the watertight test's `kz`, with `kx = kz + 1`, `ky = kx + 1` (mod 3) and the
- * shear `(−d_kx / d_kz, −d_ky / d_kz, 1 / d_kz)`. One rule for {@link intersectRay} and
- * `batch.intersectRayTriangles`. Internal.
- * @internal
- */
-export function dominantAxis(d: ReadonlyNumArray): number {
-  const ax = Math.abs(d[0]), ay = Math.abs(d[1]), az = Math.abs(d[2]);
-  return ax > ay ? (ax > az ? 0 : 2) : ay > az ? 1 : 2;
-}
-
-/**
- * pbrt-v4's bound δt on the rounding error of the watertight test's `t` (pbrt-v4 §6.8.4, with the
- * double unit roundoff), from the sheared vertices `(x, y)`, the scaled `z`, the edge functions and
- * `1/det`. Cold path of the test (only for a `t` below 0). Internal.
- * @internal
- */
-export function tErrorBound(ax: number, ay: number, az: number, bx: number, by: number, bz: number, cx: number, cy: number, cz: number, e0: number, e1: number, e2: number, inv: number): number {
-  const mz = Math.max(Math.abs(az), Math.abs(bz), Math.abs(cz));
-  const mx = Math.max(Math.abs(ax), Math.abs(bx), Math.abs(cx));
-  const my = Math.max(Math.abs(ay), Math.abs(by), Math.abs(cy));
-  const me = Math.max(Math.abs(e0), Math.abs(e1), Math.abs(e2));
-  const deltaX = GAMMA5 * (mx + mz), deltaY = GAMMA5 * (my + mz), deltaZ = GAMMA3 * mz;
-  const deltaE = 2 * (GAMMA2 * mx * my + deltaY * mx + deltaX * my);
-  return 3 * (GAMMA3 * me * mz + deltaE * mz + deltaZ * me) * Math.abs(inv);
-}
-
-// The test itself is written out twice, here and in batch.intersectRayTriangles: as a shared
-// function its dozen double arguments and its result are boxed on every call (measured: several
-// times slower). Keep the two in sync; test/kernels/meshes.test.ts checks they agree bit for bit.
-// intersectRayWith is the whole test; intersectRay and intersectRayFrontFace enter it through
-// its fast path below (rayTriangleEdges, rayTriangleHit), which computes the same values: keep
-// the three in sync (test/geometry/triangle.test.ts checks the fast path against this one).
-// Woop, Benthin, Wald, "Watertight Ray/Triangle Intersection", JCGT 2(1) 2013; t bound of pbrt-v4 §6.8.4.
-/** @internal The whole watertight test (the fast path's fallback; exported for its test). */
-export function intersectRayWith(ray: RayLike, a: ReadonlyNumArray, b: ReadonlyNumArray, c: ReadonlyNumArray, outBary: NumArray | undefined, cull: boolean): number {
-  const o = ray.origin, d = ray.direction;
-  // the ray's frame: z along the largest direction component, kx, ky cyclic after it
-  const kz = dominantAxis(d), kx = kz === 2 ? 0 : kz + 1, ky = kx === 2 ? 0 : kx + 1;
-  const dz = d[kz], sx = -d[kx] / dz, sy = -d[ky] / dz, sz = 1 / dz;
-  const ox = o[kx], oy = o[ky], oz = o[kz];
-  // translate to the origin, then shear: the ray becomes the +z axis through (0, 0)
-  let az = a[kz] - oz, bz = b[kz] - oz, cz = c[kz] - oz;
-  const ax = a[kx] - ox + sx * az, ay = a[ky] - oy + sy * az;
-  const bx = b[kx] - ox + sx * bz, by = b[ky] - oy + sy * bz;
-  const cx = c[kx] - ox + sx * cz, cy = c[ky] - oy + sy * cz;
-  // edge functions: e0 of edge b→c (weight of a), e1 of c→a, e2 of a→b; a shared edge is evaluated
-  // from the same sheared values by both of its triangles, so its two signs are exactly opposite
-  let e0 = bx * cy - by * cx;
-  let e1 = cx * ay - cy * ax;
-  // two nonzero signs that differ are final (a zero is settled below, a sign never flips); a
-  // negative product proves them (one that underflows to 0 proves nothing and falls through)
-  if (e0 * e1 < 0) return Infinity;
-  let e2 = ax * by - ay * bx;
-  if (e0 * e2 < 0 || e1 * e2 < 0) return Infinity;
-  // rounding only ever turns a sign into 0, never into the opposite sign: settle the zeros exactly
-  if (e0 === 0 || e1 === 0 || e2 === 0) {
-    e0 = exactSignDifference(bx, cy, by, cx);
-    e1 = exactSignDifference(cx, ay, cy, ax);
-    e2 = exactSignDifference(ax, by, ay, bx);
-  }
-  if ((e0 < 0 || e1 < 0 || e2 < 0) && (e0 > 0 || e1 > 0 || e2 > 0)) return Infinity;
-  const det = e0 + e1 + e2;
-  if (det === 0) return Infinity;
-  // front face: counter-clockwise seen from the origin, i.e. normal · direction < 0, i.e. det · dz < 0
-  if (cull && det > 0 === dz > 0) return Infinity;
-  az *= sz; bz *= sz; cz *= sz;
-  const inv = 1 / det;
-  let t = (e0 * az + e1 * bz + e2 * cz) * inv;
-  // NaN (a NaN input, a zero direction) and an overflowing t miss here
-  if (!(t <= ray.tMax && t < Infinity)) return Infinity;
-  if (t < 0) {
-    // below −δt the triangle is behind the origin; within it the origin is on the triangle up to rounding
-    if (t < -tErrorBound(ax, ay, az, bx, by, bz, cx, cy, cz, e0, e1, e2, inv)) return Infinity;
-    t = 0;
-  }
-  if (outBary !== undefined) {
-    outBary[0] = e0 * inv;
-    outBary[1] = e1 * inv;
-    outBary[2] = e2 * inv;
-  }
-  return t;
-}
-
-// The fast path of intersectRayWith, in two functions, each under V8's inlining limit (460 bytes
-// of bytecode), so a caller's loop inlines both and no double is boxed (a caller whose inlining
-// budget is spent calls rayTriangleHit with its numbers boxed, past the first edge test). It takes
-// the common case: edge functions with one strict sign and a t in [0, tMax]. Everything else (an
-// edge function that rounds to 0 or whose products underflow, a t below 0) is handed to
-// intersectRayWith, which recomputes it from the inputs. Keep in sync with intersectRayWith: same
-// operations in the same order, so the same t and weights bit for bit
-// (test/geometry/triangle.test.ts checks it).
-function rayTriangleEdges(ray: RayLike, a: ReadonlyNumArray, b: ReadonlyNumArray, c: ReadonlyNumArray, outBary: NumArray | undefined, cull: boolean): number {
-  const o = ray.origin, d = ray.direction;
-  const kz = dominantAxis(d), kx = (kz + 1) % 3, ky = (kz + 2) % 3;
-  const dz = d[kz], sx = -d[kx] / dz, sy = -d[ky] / dz;
-  const ox = o[kx], oy = o[ky], oz = o[kz];
-  const az = a[kz] - oz, bz = b[kz] - oz, cz = c[kz] - oz;
-  const ax = a[kx] - ox + sx * az, ay = a[ky] - oy + sy * az;
-  const bx = b[kx] - ox + sx * bz, by = b[ky] - oy + sy * bz;
-  const cx = c[kx] - ox + sx * cz, cy = c[ky] - oy + sy * cz;
-  const e0 = bx * cy - by * cx, e1 = cx * ay - cy * ax;
-  if (e0 * e1 < 0) return Infinity;
-  return rayTriangleHit(ray, a, b, c, outBary, cull, e0, e1, ax * by - ay * bx, az, bz, cz, dz);
-}
-
-// The rest of the fast path: the sign decision, backface culling, t and the weights.
-function rayTriangleHit(ray: RayLike, a: ReadonlyNumArray, b: ReadonlyNumArray, c: ReadonlyNumArray, outBary: NumArray | undefined, cull: boolean, e0: number, e1: number, e2: number, az: number, bz: number, cz: number, dz: number): number {
-  if (e0 * e2 < 0 || e1 * e2 < 0) return Infinity;
-  // positive products prove one strict sign; a zero (or an underflow) goes to the exact settling
-  if (!(e0 * e1 > 0 && e0 * e2 > 0)) return intersectRayWith(ray, a, b, c, outBary, cull);
-  const det = e0 + e1 + e2;
-  if (cull && det > 0 === dz > 0) return Infinity;
-  const sz = 1 / dz, inv = 1 / det;
-  const t = (e0 * (az * sz) + e1 * (bz * sz) + e2 * (cz * sz)) * inv;
-  if (!(t <= ray.tMax && t < Infinity)) return Infinity;
-  if (t < 0) return intersectRayWith(ray, a, b, c, outBary, cull);
-  if (outBary !== undefined) {
-    outBary[0] = e0 * inv;
-    outBary[1] = e1 * inv;
-    outBary[2] = e2 * inv;
-  }
-  return t;
-}
+// --- The watertight ray test (src/geometry/watertight.ts) ------------------------------------
 
 /**
  * Where the ray meets triangle `abc`, from either side: the distance `t` along the ray (in units
@@ -180,12 +25,12 @@ function rayTriangleHit(ray: RayLike, a: ReadonlyNumArray, b: ReadonlyNumArray, 
  *
  * Watertight: a ray through a shared edge or vertex of a closed mesh hits at least one of the
  * triangles around it (the edge functions are evaluated in the ray's sheared frame, identically for
- * both triangles of an edge, with their zeros settled by an error-free product). The sign of `t` is
- * decided with pbrt-v4's error bound: an origin on the triangle (up to rounding) is a hit at
- * `t = 0`; a triangle behind the origin is a miss. A ray in the triangle's plane, or a degenerate
- * (zero-area) triangle, projects to a zero area and misses (if rounding leaves the projected area
- * nonzero, a hit still has weights in `[0, 1]` and a finite `t`); a zero direction and any NaN
- * miss. Never NaN. Allocates nothing.
+ * both triangles of an edge, with their zeros settled by an error-free product). A crossing is a
+ * hit iff the exact `t` of the inputs lies in `[0, ray.tMax]`, decided by pbrt-v4's error bound (in
+ * units of `t`, whatever the direction's length) and exactly where that is uncertain: an origin on
+ * the triangle is a hit at `t = 0` exactly (also for `tMax = 0`), a triangle behind the origin and a
+ * negative `tMax` never hit. A ray in the triangle's plane, a degenerate triangle, a zero direction
+ * and any NaN miss. Never NaN. Allocates nothing but in the exact decision (docs/triangle.md).
  * Backface culling: {@link intersectRayFrontFace}.
  * @returns `t` in `[0, ray.tMax]`, or `Infinity`.
  */

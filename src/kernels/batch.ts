@@ -18,7 +18,7 @@ import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import type { RayLike } from '../geometry/ray.js';
 import { RAY_FAR_PAD } from '../geometry/aabb.js';
 import { AFFINE_SUM_ERROR, FLOAT32_MAX, FLOAT32_TINY, FLOAT32_WIDEN, boundCorners, boundUnbounded } from '../geometry/boxbound.js';
-import { dominantAxis, exactSignDifference, tErrorBound } from '../geometry/triangle.js';
+import { dominantAxis, exactSignDifference, settleDistance, T_MARGIN } from '../geometry/watertight.js';
 import type { FrustumLike } from '../geometry/frustum.js';
 
 /** Scratch of transformPoints' w = 0 branch (doubles, so the values stored are divideByW's). */
@@ -291,12 +291,13 @@ export function intersectRayTriangles(outHit: NumArray, ray: RayLike, positions:
   const kz = dominantAxis(d), kx = kz === 2 ? 0 : kz + 1, ky = kx === 2 ? 0 : kx + 1;
   const dz = d[kz], sx = -d[kx] / dz, sy = -d[ky] / dz, sz = 1 / dz;
   const ox = o[kx], oy = o[ky], oz = o[kz];
-  let best = -1, tBest = ray.tMax, b0 = 0, b1 = 0, b2 = 0;
+  const tMax = ray.tMax;
+  let best = -1, tBest = tMax, b0 = 0, b1 = 0, b2 = 0;
   for (let i = 0, j = 0; i < n; i++, j += 3) {
     const ia = 3 * indices[j], ib = 3 * indices[j + 1], ic = 3 * indices[j + 2];
     // the watertight test, as triangle.intersectRay writes it: keep in sync with
-    // src/geometry/triangle.ts intersectRayWith (test/kernels/meshes.test.ts checks bit for bit)
-    let az = positions[ia + kz] - oz, bz = positions[ib + kz] - oz, cz = positions[ic + kz] - oz;
+    // src/geometry/watertight.ts intersectRayWith (test/kernels/meshes.test.ts checks bit for bit)
+    const az = positions[ia + kz] - oz, bz = positions[ib + kz] - oz, cz = positions[ic + kz] - oz;
     const ax = positions[ia + kx] - ox + sx * az, ay = positions[ia + ky] - oy + sy * az;
     const bx = positions[ib + kx] - ox + sx * bz, by = positions[ib + ky] - oy + sy * bz;
     const cx = positions[ic + kx] - ox + sx * cz, cy = positions[ic + ky] - oy + sy * cz;
@@ -313,13 +314,15 @@ export function intersectRayTriangles(outHit: NumArray, ray: RayLike, positions:
     if ((e0 < 0 || e1 < 0 || e2 < 0) && (e0 > 0 || e1 > 0 || e2 > 0)) continue;
     const det = e0 + e1 + e2;
     if (det === 0) continue;
-    az *= sz; bz *= sz; cz *= sz;
     const inv = 1 / det;
-    let t = (e0 * az + e1 * bz + e2 * cz) * inv;
-    if (!(t <= tBest && t < Infinity)) continue;
-    if (t < 0) {
-      if (t < -tErrorBound(ax, ay, az, bx, by, bz, cx, cy, cz, e0, e1, e2, inv)) continue;
-      t = 0;
+    let t = (e0 * (az * sz) + e1 * (bz * sz) + e2 * (cz * sz)) * inv;
+    // beyond the nearest hit so far: its settled t (at least min(t, tMax)) cannot be nearer
+    if (t > tBest && best >= 0) continue;
+    const front = dz > 0 ? az > 0 && bz > 0 && cz > 0 : az < 0 && bz < 0 && cz < 0;
+    if (!(front && t >= 0 && t * T_MARGIN < tMax)) {
+      if (front && t > tMax * T_MARGIN) continue;
+      t = settleDistance(t, ray, positions, ia, positions, ib, positions, ic);
+      if (t === Infinity) continue;
     }
     // tBest shrinks to the nearest hit so far; a later triangle at the same t keeps the lower index
     if (t < tBest || best < 0) {

@@ -1,11 +1,12 @@
 import { describe, expect, it } from 'vitest';
 import * as THREE from 'three';
 import * as tri from '../../src/geometry/triangle.js';
+import { intersectRayWith } from '../../src/geometry/watertight.js';
 import { Ray } from '../../src/geometry/ray.js';
 import { Rng } from '../oracle/rng.js';
 import { Worst, expectNoNaN } from '../oracle/assert.js';
-import { exact, cross3, sub, mul, add, div, sign, toNumber, type Rational } from '../oracle/exact.js';
-import { aimedRays, distanceToTriangle64, exactRayTriangle, triangleCases, triangleOf, TRIANGLE_REGIMES, watertightMeshes } from '../oracle/triangle.js';
+import { exact, cross3, sub, mul, add, div, sign, cmp, toNumber, type Rational } from '../oracle/exact.js';
+import { aimedRays, distanceToTriangle64, exactLineTriangle, exactRayTriangle, triangleCases, triangleOf, TRIANGLE_REGIMES, watertightMeshes } from '../oracle/triangle.js';
 import { report } from '../oracle/report.js';
 
 const ray = (o: number[], d: number[], tMax = Infinity) => ({ origin: o, direction: d, tMax });
@@ -66,6 +67,81 @@ describe('triangle.intersectRay', () => {
     expect(worst).toBeLessThanOrEqual(1e-10);
   });
 
+  it('an origin exactly on the triangle is a hit at t = 0 exactly, also for tMax = 0; a negative tMax never hits', () => {
+    // the issue's repros: t was Infinity for tMax = 0 (2.1e-17 for tMax = Infinity), and 0 for tMax = −1e-300
+    const A = [0, 0, 0], B = [4, 0, 0], C = [0, 4, 0];
+    // direction z > 0: a back face (culled by intersectRayFrontFace); z < 0: the front face
+    for (const tMax of [0, Infinity]) {
+      expect(tri.intersectRay(ray([1, 2, 0], [3, -1, 2], tMax), A, B, C)).toBe(0);
+      expect(tri.intersectRay(ray([1, 2, 0], [-3, 1, -2], tMax), A, B, C)).toBe(0);
+      expect(tri.intersectRayFrontFace(ray([1, 2, 0], [-3, 1, -2], tMax), A, B, C)).toBe(0);
+      expect(tri.intersectRayFrontFace(ray([1, 2, 0], [3, -1, 2], tMax), A, B, C)).toBe(Infinity);
+    }
+    const P = [-3, -2, 3], Q = [-1, 3, 3], R = [-4, 2, -2];
+    for (const tMax of [-1e-300, -1, -Infinity]) {
+      expect(tri.intersectRay(ray([-3, 1.25, 0.5], [-2, 3, -1], tMax), P, Q, R)).toBe(Infinity);
+      expect(tri.intersectRay(ray([-3, 1.25, 0.5], [2, -3, 1], tMax), P, Q, R)).toBe(Infinity);
+    }
+    expect(tri.intersectRay(ray([-3, 1.25, 0.5], [-2, 3, -1], 0), P, Q, R)).toBe(0);
+  });
+
+  it('a triangle behind the origin is a miss however short the direction (s·[1, 0.3, 0.2], s down to 1e-300)', () => {
+    const A = [-1, -1, -1], B = [-1, 2, -1], C = [-1, -1, 2];
+    for (const s of [1, 1e-10, 1e-20, 1e-30, 1e-100, 1e-300, 1e20]) {
+      const d = [s, 0.3 * s, 0.2 * s];
+      expect(tri.intersectRay(ray([0, 0, 0], d), A, B, C), `s = ${s}`).toBe(Infinity);
+      expect(tri.intersectRayFrontFace(ray([0, 0, 0], d), A, B, C), `s = ${s}`).toBe(Infinity);
+      // and the same triangle ahead is hit at t = 1/s (units of the direction)
+      const back = [-s, -0.3 * s, -0.2 * s];
+      expect(tri.intersectRay(ray([0, 0, 0], back), A, B, C) * s).toBeCloseTo(1, 12);
+    }
+  });
+
+  it('a crossing is a hit iff the exact t lies in [0, tMax] (origins on, near, behind the triangle; scaled directions; tMax at 0, at t, negative)', { timeout: 60_000 }, () => {
+    const rng = new Rng(17);
+    let n = 0, hits = 0, zeros = 0, misses = 0;
+    const w = new Float64Array(3);
+    for (let i = 0; i < 400; i++) {
+      const small = i % 2 === 0;
+      const P = [0, 1, 2].map(() => (small ? Float32Array.from([0, 1, 2].map(() => rng.int(201) - 100)) : rng.vec3(-3, 3)));
+      const [A, B, C] = P;
+      const s = [1 / 4, 1 / 8, 1 / 2, 3 / 16][i % 4], r = [1 / 8, 1 / 2, 1 / 4, 5 / 32][i % 4];
+      const on = [0, 1, 2].map((k) => A[k] + s * (B[k] - A[k]) + r * (C[k] - A[k]));
+      const u = rng.unitVec3();
+      // on the plane (exactly for the integer triangles), a float32 rounding of it, a step off it
+      const origins = [on, Array.from(Float32Array.from(on)), on.map((x, k) => x + 1e-9 * u[k]), on.map((x, k) => x - 1e-3 * u[k])];
+      for (const o of origins) {
+        const dir = rng.unitVec3();
+        for (const scale of [1, 1e-10, 1e-25, 1e15]) {
+          const d = [dir[0] * scale, dir[1] * scale, dir[2] * scale];
+          const e = exactLineTriangle(o, d, A, B, C);
+          if (e.t === null || !(Math.min(...e.bary) > 1e-3)) continue;
+          const tx = toNumber(e.t);
+          const tMaxes = [Infinity, 0, -1e-300, Math.abs(tx), tx, tx * (1 + 2 ** -52), tx * (1 - 2 ** -52), rng.range(0, 2) / scale];
+          for (const tMax of tMaxes) {
+            w.fill(NaN);
+            const t = tri.intersectRay(ray(o, d, tMax), A, B, C, w);
+            const front = tri.intersectRayFrontFace(ray(o, d, tMax), A, B, C);
+            expect(front === t || front === Infinity).toBe(true);
+            n++;
+            const want = sign(e.t) >= 0 && (tMax === Infinity || (tMax >= 0 && cmp(e.t, exact(tMax)) <= 0));
+            expect(t !== Infinity, `o ${o}, d ${d}, tMax ${tMax}, exact t ${tx}`).toBe(want);
+            if (t === Infinity) { misses++; continue; }
+            hits++;
+            expect(t).toBeGreaterThanOrEqual(0);
+            expect(t).toBeLessThanOrEqual(tMax);
+            expectNoNaN(w, 'bary');
+            if (sign(e.t) === 0) { expect(Object.is(t, 0)).toBe(true); zeros++; }
+          }
+        }
+      }
+    }
+    expect(n).toBeGreaterThan(8000);
+    expect(hits).toBeGreaterThan(2000);
+    expect(misses).toBeGreaterThan(2000);
+    expect(zeros).toBeGreaterThan(300);
+  });
+
   it("settles an edge function that rounds to 0 by its exact sign (the origin 2^-60 outside edge bc misses)", () => {
     // in the ray's frame (d = +z, origin 0): b_x·c_y and b_y·c_x round to the same double
     const A = [1, -1, 1], B = [1 + 2 ** -30, 1 + 2 ** -29, 1], C = [-1, -(1 + 2 ** -30), 1];
@@ -101,7 +177,7 @@ describe('triangle.intersectRay', () => {
       for (const cull of [false, true]) {
         w1.fill(NaN); w2.fill(NaN);
         const t = cull ? tri.intersectRayFrontFace(r, A, B, C, w1) : tri.intersectRay(r, A, B, C, w1);
-        expect(t).toBe(tri.intersectRayWith(r, A, B, C, w2, cull));
+        expect(t).toBe(intersectRayWith(r, A, B, C, w2, cull));
         expect(Array.from(w1)).toEqual(Array.from(w2));
         n++;
         if (t !== Infinity) hits++;

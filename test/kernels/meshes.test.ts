@@ -40,6 +40,51 @@ describe('batch.intersectRayTriangles', { timeout: 30_000 }, () => {
     expect(hits).toBeGreaterThan(800);
   });
 
+  it('equals the loop bit for bit at the edges of t: origins on triangles, tMax 0 and negative, short and long directions', () => {
+    const rng = new Rng(78);
+    const hit = new Float64Array(5);
+    let zeros = 0, hits = 0;
+    for (const m of [icosphere(2), subdividedCube(4, 1e-3)]) {
+      const P = m.positions, I = m.indices, nt = I.length / 3;
+      for (let k = 0; k < 300; k++) {
+        // an origin on triangle i (weights with power-of-two denominators), or just off it
+        const i = rng.int(nt), v = (q: number, c: number) => P[3 * I[3 * i + q] + c];
+        const s = [1 / 4, 1 / 2, 0, 1 / 8][k % 4], r = [1 / 4, 1 / 4, 0, 1 / 2][k % 4];
+        const on = [0, 1, 2].map((c) => v(0, c) + s * (v(1, c) - v(0, c)) + r * (v(2, c) - v(0, c)));
+        const origin = k % 3 === 2 ? Array.from(Float32Array.from(on)) : on;
+        const u = rng.unitVec3();
+        for (const scale of [1, 1e-20, 1e-300, 1e20]) {
+          for (const tMax of [Infinity, 0, -1e-300, rng.range(0, 2) / scale]) {
+            const ray = { origin, direction: [u[0] * scale, u[1] * scale, u[2] * scale], tMax };
+            hit.fill(NaN);
+            const want = loop(ray, m);
+            expect(batch.intersectRayTriangles(hit, ray, m.positions, m.indices)).toBe(want[0]);
+            expect(Array.from(hit.subarray(0, want.length))).toEqual(want);
+            if (want[0] >= 0) hits++;
+            if (want[1] === 0) zeros++;
+          }
+        }
+      }
+    }
+    expect(hits).toBeGreaterThan(1000);
+    expect(zeros).toBeGreaterThan(500);
+  });
+
+  it('a triangle behind the origin misses for any direction length; an origin on a triangle hits at t = 0 for tMax 0, never for tMax < 0', () => {
+    const hit = new Float64Array(5);
+    const behind = Float32Array.of(-1, -1, -1, -1, 2, -1, -1, -1, 2), one = Uint32Array.of(0, 1, 2);
+    for (const s of [1, 1e-10, 1e-20, 1e-300]) {
+      expect(batch.intersectRayTriangles(hit, { origin: [0, 0, 0], direction: [s, 0.3 * s, 0.2 * s], tMax: Infinity }, behind, one), `s = ${s}`).toBe(-1);
+    }
+    const flat = Float32Array.of(0, 0, 0, 4, 0, 0, 0, 4, 0);
+    expect(batch.intersectRayTriangles(hit, { origin: [1, 2, 0], direction: [3, -1, 2], tMax: 0 }, flat, one)).toBe(0);
+    expect(hit[1]).toBe(0);
+    expect(batch.intersectRayTriangles(hit, { origin: [1, 2, 0], direction: [3, -1, 2], tMax: Infinity }, flat, one)).toBe(0);
+    expect(Object.is(hit[1], 0)).toBe(true);
+    const tilted = Float32Array.of(-3, -2, 3, -1, 3, 3, -4, 2, -2);
+    expect(batch.intersectRayTriangles(hit, { origin: [-3, 1.25, 0.5], direction: [-2, 3, -1], tMax: -1e-300 }, tilted, one)).toBe(-1);
+  });
+
   it('equals the loop where edge-function products underflow (a tiny fan, size 1e-100, double positions)', () => {
     const s = 1e-100;
     const m: Mesh = { positions: Float64Array.of(0, 0, 0, s, 0, 0, 0, s, 0, s, s, 0) as unknown as Float32Array, indices: Uint32Array.of(0, 1, 2, 1, 3, 2) };

@@ -6,6 +6,7 @@
  */
 import { grid, type Mesh } from './normals.js';
 import { Rng } from './rng.js';
+import { add as radd, div as rdiv, exact, mul as rmul, sub as rsub, toNumber, type Rational } from './exact.js';
 
 const SCALE = 2 ** 149;
 
@@ -337,4 +338,21 @@ export function watertightMeshes(): { name: string; mesh: Mesh; dist: number; ab
     { name: 'subdivided cube (6×8×8×2, jittered)', mesh: subdividedCube(8, 1e-3), dist: 4, above: false },
     { name: 'grid of 10^5 triangles at 1e5', mesh: farGrid(224, 224), dist: 20, above: true },
   ];
+}
+
+/**
+ * The exact line–triangle crossing for any finite double inputs (exact rationals): the weights of
+ * the line's crossing point in the triangle's plane (rounded to double; all ≥ 0 when the line meets
+ * the closed triangle) and the signed parameter `t = ((a − o) · n) / (d · n)`, n = (b − a) × (c − a),
+ * exactly (null when the line is parallel to the plane).
+ */
+export function exactLineTriangle(o: ArrayLike<number>, d: ArrayLike<number>, a: ArrayLike<number>, b: ArrayLike<number>, c: ArrayLike<number>): { bary: [number, number, number]; t: Rational | null } {
+  const v = (p: ArrayLike<number>) => [0, 1, 2].map((k) => rsub(exact(p[k]), exact(o[k])));
+  const A = v(a), B = v(b), C = v(c), D = [0, 1, 2].map((k) => exact(d[k]));
+  const cross = (x: Rational[], y: Rational[]) => [rsub(rmul(x[1], y[2]), rmul(x[2], y[1])), rsub(rmul(x[2], y[0]), rmul(x[0], y[2])), rsub(rmul(x[0], y[1]), rmul(x[1], y[0]))];
+  const dot = (x: Rational[], y: Rational[]) => radd(radd(rmul(x[0], y[0]), rmul(x[1], y[1])), rmul(x[2], y[2]));
+  const w0 = dot(D, cross(B, C)), w1 = dot(D, cross(C, A)), w2 = dot(D, cross(A, B));
+  const den = radd(radd(w0, w1), w2);
+  if (den.num === 0n) return { bary: [NaN, NaN, NaN], t: null };
+  return { bary: [toNumber(rdiv(w0, den)), toNumber(rdiv(w1, den)), toNumber(rdiv(w2, den))], t: rdiv(dot(A, cross(B, C)), den) };
 }
