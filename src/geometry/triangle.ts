@@ -149,44 +149,35 @@ function barycentricDegenerate<T extends NumArray>(out: T, px: number, py: numbe
 }
 
 /**
- * The point of triangle `abc` (boundary included) nearest `p`, written to `out`. Computed by the
- * Voronoi regions of the vertices, edges and face in double. A degenerate triangle (zero area) is
- * treated as the union of its edges. Never NaN from finite input. `out` may alias an input.
+ * The point of triangle `abc` (boundary included) nearest `p`, written to `out`: the orthogonal
+ * projection onto the plane when its weights (by the sub-triangle areas of {@link barycentric},
+ * robust for slivers) are all ≥ 0, else the nearest point of the three edges. A degenerate
+ * triangle (zero area) is the union of its edges. Never NaN from finite input. `out` may alias an input.
  */
-// Ericson, Real-Time Collision Detection (2005) §5.1.5, ClosestPtPointTriangle.
+// The regions of Ericson, Real-Time Collision Detection (2005) §5.1.5, decided by weights that do
+// not cancel on slivers (his d1·d4 − d3·d2 products do).
 export function closestPoint<T extends NumArray>(out: T, p: ReadonlyNumArray, a: ReadonlyNumArray, b: ReadonlyNumArray, c: ReadonlyNumArray): T {
   const px = p[0], py = p[1], pz = p[2];
   const ax = a[0], ay = a[1], az = a[2], bx = b[0], by = b[1], bz = b[2], cx = c[0], cy = c[1], cz = c[2];
-  const abx = bx - ax, aby = by - ay, abz = bz - az;
-  const acx = cx - ax, acy = cy - ay, acz = cz - az;
-  const apx = px - ax, apy = py - ay, apz = pz - az;
-  const d1 = abx * apx + aby * apy + abz * apz, d2 = acx * apx + acy * apy + acz * apz;
-  if (d1 <= 0 && d2 <= 0) return write(out, ax, ay, az);
-  const bpx = px - bx, bpy = py - by, bpz = pz - bz;
-  const d3 = abx * bpx + aby * bpy + abz * bpz, d4 = acx * bpx + acy * bpy + acz * bpz;
-  if (d3 >= 0 && d4 <= d3) return write(out, bx, by, bz);
-  const vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0 && d1 - d3 > 0) {
-    const v = d1 / (d1 - d3);
-    return write(out, ax + v * abx, ay + v * aby, az + v * abz);
+  const ux = bx - ax, uy = by - ay, uz = bz - az;
+  const vx = cx - ax, vy = cy - ay, vz = cz - az;
+  const nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+  const nn = nx * nx + ny * ny + nz * nz;
+  if (nn > 0) {
+    // keep in sync with barycentric (the same weights, not divided by n · n)
+    const pax = ax - px, pay = ay - py, paz = az - pz;
+    const pbx = bx - px, pby = by - py, pbz = bz - pz;
+    const pcx = cx - px, pcy = cy - py, pcz = cz - pz;
+    const w0 = (pby * pcz - pbz * pcy) * nx + (pbz * pcx - pbx * pcz) * ny + (pbx * pcy - pby * pcx) * nz;
+    const w1 = (pcy * paz - pcz * pay) * nx + (pcz * pax - pcx * paz) * ny + (pcx * pay - pcy * pax) * nz;
+    const w2 = (pay * pbz - paz * pby) * nx + (paz * pbx - pax * pbz) * ny + (pax * pby - pay * pbx) * nz;
+    if (w0 >= 0 && w1 >= 0 && w2 >= 0) {
+      // the projection p − ((p − a) · n / n · n) n: its error is that of the offset, not of the vertices
+      const k = (pax * nx + pay * ny + paz * nz) / nn;
+      return write(out, px + k * nx, py + k * ny, pz + k * nz);
+    }
   }
-  const cpx = px - cx, cpy = py - cy, cpz = pz - cz;
-  const d5 = abx * cpx + aby * cpy + abz * cpz, d6 = acx * cpx + acy * cpy + acz * cpz;
-  if (d6 >= 0 && d5 <= d6) return write(out, cx, cy, cz);
-  const vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0 && d2 - d6 > 0) {
-    const w = d2 / (d2 - d6);
-    return write(out, ax + w * acx, ay + w * acy, az + w * acz);
-  }
-  const va = d3 * d6 - d5 * d4;
-  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0 && d4 - d3 + (d5 - d6) > 0) {
-    const w = (d4 - d3) / (d4 - d3 + (d5 - d6));
-    return write(out, bx + w * (cx - bx), by + w * (cy - by), bz + w * (cz - bz));
-  }
-  const sum = va + vb + vc;
-  if (!(sum > 0)) return closestPointOnEdges(out, px, py, pz, ax, ay, az, bx, by, bz, cx, cy, cz);
-  const v = vb / sum, w = vc / sum;
-  return write(out, ax + abx * v + acx * w, ay + aby * v + acy * w, az + abz * v + acz * w);
+  return closestPointOnEdges(out, px, py, pz, ax, ay, az, bx, by, bz, cx, cy, cz);
 }
 
 function write<T extends NumArray>(out: T, x: number, y: number, z: number): T {
@@ -194,7 +185,7 @@ function write<T extends NumArray>(out: T, x: number, y: number, z: number): T {
   return out;
 }
 
-// closestPoint's fallback for a (numerically) zero-area triangle: the nearest of the three edges.
+// closestPoint outside the face (and for a zero-area triangle): the nearest point of the three edges.
 function closestPointOnEdges<T extends NumArray>(out: T, px: number, py: number, pz: number, ax: number, ay: number, az: number, bx: number, by: number, bz: number, cx: number, cy: number, cz: number): T {
   let best = Infinity, qx = ax, qy = ay, qz = az;
   for (let e = 0; e < 3; e++) {

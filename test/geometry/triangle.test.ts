@@ -6,7 +6,7 @@ import { Ray } from '../../src/geometry/ray.js';
 import { Rng } from '../oracle/rng.js';
 import { Worst, expectNoNaN } from '../oracle/assert.js';
 import { exact, cross3, sub, mul, add, div, sign, cmp, toNumber, type Rational } from '../oracle/exact.js';
-import { aimedRays, distanceToTriangle64, exactLineTriangle, exactRayTriangle, triangleCases, triangleOf, TRIANGLE_REGIMES, watertightMeshes } from '../oracle/triangle.js';
+import { aimedRays, distanceToTriangle64, exactDistanceToTriangle, exactLineTriangle, exactRayTriangle, triangleCases, triangleOf, TRIANGLE_REGIMES, watertightMeshes } from '../oracle/triangle.js';
 import { report } from '../oracle/report.js';
 
 const ray = (o: number[], d: number[], tMax = Infinity) => ({ origin: o, direction: d, tMax });
@@ -377,6 +377,30 @@ describe('triangle.closestPoint and area', () => {
       worst.expectAtMost(1e-12, `closestPoint distance, ${regime}`);
       report({ module: 'triangle', fn: 'closestPoint', inputs: `3000 float32 points, ${regime}`, metric: 'relative distance error vs float64', worst: worst.value, samples: worst.count, bound: 1e-12 });
     }
+  });
+
+  it('closestPoint is the nearest point on slivers: within 1e-9 of the length of the exact distance (heights 1e-3 to 1e-7 of the length, large coordinates)', () => {
+    // the issue's repro: p inside the sliver (weights 0.25, 0.34, 0.41) was answered 293 away
+    const q = new Float64Array(3);
+    tri.closestPoint(q, [-2048, 0, 0.24995], [-8192, 0, 1], [0, 0, 0], [-1, 0, 0]);
+    expect(Math.hypot(q[0] + 2048, q[1], q[2] - 0.24995)).toBeLessThan(1e-9);
+    const rng = new Rng(43);
+    const worst = new Worst();
+    for (let i = 0; i < 1500; i++) {
+      const L = 2 ** rng.int(14), h = L * 10 ** -(3 + rng.int(5));
+      const a = rng.vec3(-L, L), b = rng.vec3(-L, L);
+      const s = rng.range(-0.2, 1.2), up = rng.unitVec3();
+      const c = Float32Array.from([0, 1, 2].map((k) => a[k] + s * (b[k] - a[k]) + h * up[k]));
+      // points in the sliver, near it and around it
+      const w0 = rng.range(-0.1, 1), w1 = rng.range(-0.1, 1 - w0), w2 = 1 - w0 - w1, off = rng.unitVec3(), r = [0, h, L * 1e-3, L][i % 4];
+      const p = Float32Array.from([0, 1, 2].map((k) => w0 * a[k] + w1 * b[k] + w2 * c[k] + r * off[k]));
+      tri.closestPoint(q, p, a, b, c);
+      expectNoNaN(q, 'closestPoint');
+      const got = Math.hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]), want = exactDistanceToTriangle(p, a, b, c);
+      worst.add(Math.abs(got - want) / L, { p, a, b, c });
+    }
+    worst.expectAtMost(1e-9, 'closestPoint distance on slivers, relative to the triangle size');
+    report({ module: 'triangle', fn: 'closestPoint', inputs: '1500 float32 slivers (height 1e-3 to 1e-7 of the length), points in, near and around', metric: 'distance error vs exact, relative to the length', worst: worst.value, samples: worst.count, bound: 1e-9 });
   });
 
   it("equals three's Triangle.closestPointToPoint to 1e-12 and handles vertex, edge and face regions", () => {

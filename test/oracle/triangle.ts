@@ -6,7 +6,7 @@
  */
 import { grid, type Mesh } from './normals.js';
 import { Rng } from './rng.js';
-import { add as radd, div as rdiv, exact, mul as rmul, sub as rsub, toNumber, type Rational } from './exact.js';
+import { add as radd, div as rdiv, exact, mul as rmul, ONE, sign as rsign, sub as rsub, toNumber, ZERO, type Rational } from './exact.js';
 
 const SCALE = 2 ** 149;
 
@@ -355,4 +355,38 @@ export function exactLineTriangle(o: ArrayLike<number>, d: ArrayLike<number>, a:
   const den = radd(radd(w0, w1), w2);
   if (den.num === 0n) return { bary: [NaN, NaN, NaN], t: null };
   return { bary: [toNumber(rdiv(w0, den)), toNumber(rdiv(w1, den)), toNumber(rdiv(w2, den))], t: rdiv(dot(A, cross(B, C)), den) };
+}
+
+/**
+ * Distance from `p` to the closed triangle, exactly (BigInt rationals, rounded once at the end):
+ * the plane projection from the exact Gram system when its weights are all ≥ 0, else the nearest
+ * of the three edges, each clamped exactly. For any finite double inputs; slow (a reference).
+ */
+export function exactDistanceToTriangle(p: ArrayLike<number>, a: ArrayLike<number>, b: ArrayLike<number>, c: ArrayLike<number>): number {
+  const X = (q: ArrayLike<number>) => [0, 1, 2].map((k) => exact(q[k]));
+  const P = X(p), A = X(a), B = X(b), C = X(c);
+  const vsub = (x: Rational[], y: Rational[]) => [0, 1, 2].map((k) => rsub(x[k], y[k]));
+  const dot = (x: Rational[], y: Rational[]) => radd(radd(rmul(x[0], y[0]), rmul(x[1], y[1])), rmul(x[2], y[2]));
+  const axpy = (s: Rational, x: Rational[], y: Rational[]) => [0, 1, 2].map((k) => radd(y[k], rmul(s, x[k])));
+  const u = vsub(B, A), v = vsub(C, A), w = vsub(P, A);
+  const uu = dot(u, u), uv = dot(u, v), vv = dot(v, v), wu = dot(w, u), wv = dot(w, v);
+  const det = rsub(rmul(uu, vv), rmul(uv, uv));
+  if (rsign(det) > 0) {
+    const s = rdiv(rsub(rmul(vv, wu), rmul(uv, wv)), det), t = rdiv(rsub(rmul(uu, wv), rmul(uv, wu)), det);
+    if (rsign(s) >= 0 && rsign(t) >= 0 && rsign(rsub(ONE, radd(s, t))) >= 0) {
+      const r = vsub(w, axpy(t, v, axpy(s, u, [ZERO, ZERO, ZERO])));
+      return Math.sqrt(toNumber(dot(r, r)));
+    }
+  }
+  let best: Rational | null = null;
+  for (const [U, V] of [[A, B], [B, C], [C, A]]) {
+    const e = vsub(V, U), ee = dot(e, e);
+    let s = rsign(ee) > 0 ? rdiv(dot(vsub(P, U), e), ee) : ZERO;
+    if (rsign(s) < 0) s = ZERO;
+    if (rsign(rsub(ONE, s)) < 0) s = ONE;
+    const r = vsub(P, axpy(s, e, U));
+    const d2 = dot(r, r);
+    if (best === null || rsub(d2, best).num < 0n) best = d2;
+  }
+  return Math.sqrt(toNumber(best as Rational));
 }
