@@ -162,6 +162,8 @@ const FLOAT32_OVERFLOW = 3.4028235677973366e38;
  * Validates one number to be stored in float32: a number, not NaN, and not a finite value that
  * float32 rounds to ±Infinity (±Infinity itself passes). Throws `TypeError` (not a number, NaN) or
  * `RangeError` (overflow), the message naming `where` and `name`. Returns `x`. Not for hot paths.
+ * The one rule of every class constructor, `from*` factory and `fromJSON` for a finite value beyond
+ * float32: a `RangeError`, never a silent ±Infinity ({@link checkNumbers} applies it to every entry).
  */
 export function checkFloat32(x: unknown, where: string, name: string): number {
   if (typeof x !== 'number' || Number.isNaN(x)) {
@@ -244,8 +246,9 @@ export function toDegrees(radians: number): number {
  * Validates an argument of a constructor or `from` factory: an array-like (or iterable) of exactly
  * `n` finite numbers (`allowInfinite` also admits ±Infinity, for box corners; NaN never passes).
  * Throws `TypeError` when it is not an array-like or an entry is not such a number, `RangeError`
- * when the length is wrong; each message names `where` and `name` (e.g. "Vec3.from: source[1] must
- * be a finite number, got NaN"). Returns the values as an array-like to copy from. Not for hot paths.
+ * when the length is wrong or an entry is a finite value beyond the float32 range (the one rule of
+ * {@link checkFloat32}); each message names `where` and `name`. Returns the values as an
+ * array-like to copy from. Not for hot paths.
  */
 export function checkNumbers(value: unknown, n: number, where: string, name: string, allowInfinite = false): ArrayLike<number> {
   if (value === null || typeof value !== 'object') {
@@ -264,6 +267,7 @@ export function checkNumbers(value: unknown, n: number, where: string, name: str
     if (typeof v !== 'number' || Number.isNaN(v) || (!allowInfinite && !Number.isFinite(v))) {
       throw new TypeError(`${where}: ${name}[${i}] must be a ${allowInfinite ? '' : 'finite '}number, got ${typeof v === 'number' ? v : typeof v}`);
     }
+    checkFloat32(v, where, `${name}[${i}]`);
   }
   return values as ArrayLike<number>;
 }
@@ -379,3 +383,20 @@ export function conditionBelow(a: ArrayLike<number>, stride: number, inv: ArrayL
   return Math.sqrt(lower * upper) < L;
 }
 const CONDITION_Y = /*@__PURE__*/ new Float64Array(4);
+
+const UP_F32 = /*@__PURE__*/ new Float32Array(1);
+const UP_BITS = /*@__PURE__*/ new Uint32Array(UP_F32.buffer);
+
+/**
+ * The smallest float32 `≥ x` (the float32 after `fround(x)` when that rounded down): a true
+ * next-float step, also below the normal range where a relative factor cannot move a subnormal.
+ * `x` above the largest float32 gives Infinity; NaN gives NaN.
+ */
+export function float32Up(x: number): number {
+  const f = Math.fround(x);
+  if (!(f < x)) return f;
+  if (f === 0) return 1.401298464324817e-45;
+  UP_F32[0] = f;
+  UP_BITS[0] += f > 0 ? 1 : -1;
+  return UP_F32[0];
+}

@@ -7,7 +7,7 @@
  * objects work; the {@link AABB} class (last in this file) holds one `Float32Array` of 6.
  */
 import { AFFINE_SUM_ERROR, FLOAT32_MAX, FLOAT32_TINY, FLOAT32_WIDEN, boundCorners, boundUnbounded } from './boxbound.js';
-import { checkNumbers, formatTuple, fromJSONNumbers, INSPECT, jsonObject, toJSONNumbers, type JSONNumber } from '../core/scalar.js';
+import { checkFloat32, checkNumbers, formatTuple, fromJSONNumbers, INSPECT, jsonObject, toJSONNumbers, type JSONNumber } from '../core/scalar.js';
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import type { RayLike } from './ray.js';
 import { Vec3 } from '../core/vec3.js';
@@ -431,7 +431,7 @@ function checkPointList(points: unknown, where: string): void {
   if (typeof list[0] === 'number') {
     for (let i = 0; i < list.length; i++) {
       const v = list[i];
-      if (typeof v !== 'number' || Number.isNaN(v)) throw new TypeError(`${where}: points[${i}] must be a number, got ${typeof v === 'number' ? v : typeof v}`);
+      checkFloat32(v, where, `points[${i}]`);
     }
   } else {
     for (let i = 0; i < list.length; i++) checkNumbers(list[i], 3, where, `points[${i}]`, true);

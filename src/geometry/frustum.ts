@@ -315,7 +315,10 @@ export class Frustum {
   /** The six planes, views of `data` (left, right, bottom, top, near, far). */
   readonly planes: readonly Float32Array[];
 
-  /** `planes`: 24 numbers (six planes packed), copied as given; omitted, nothing is culled. */
+  /**
+   * `planes`: 24 numbers (six planes packed, an array-like or iterable; ±Infinity allowed, as
+   * `fromMatrix` and `fromJSON` can give it), copied as given; omitted, nothing is culled.
+   */
   constructor(planes?: ReadonlyNumArray | Iterable<number>) {
     const data = new Float32Array(24);
     this.data = data;
@@ -326,7 +329,7 @@ export class Frustum {
       for (let i = 3; i < 24; i += 4) data[i] = 1;
       return;
     }
-    const v = checkNumbers(planes, 24, 'Frustum', 'planes');
+    const v = checkNumbers(planes, 24, 'Frustum', 'planes', true);
     for (let i = 0; i < 24; i++) data[i] = v[i];
   }
 
@@ -362,7 +365,9 @@ export class Frustum {
   }
   /** A copy of this frustum. */
   clone(): Frustum {
-    return new Frustum(this.data);
+    const f = new Frustum();
+    f.data.set(this.data);
+    return f;
   }
   /** True unless `p` is provably outside (see {@link containsPoint}). */
   containsPoint(p: ReadonlyNumArray): boolean {

@@ -6,7 +6,7 @@
  * Matrices are 4×4 column-major with the translation in `m[12..14]`.
  */
 import type { DepthConvention } from '../core/mat4.js';
-import { checkNumbers, formatNumber, formatTuple, fromJSONNumber, fromJSONNumbers, INSPECT, jsonObject, toJSONNumber, toJSONNumbers, type JSONNumber } from '../core/scalar.js';
+import { checkFloat32, checkNumbers, formatNumber, formatTuple, fromJSONNumber, fromJSONNumbers, INSPECT, jsonObject, toJSONNumber, toJSONNumbers, type JSONNumber } from '../core/scalar.js';
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import { Vec3, divideByW } from '../core/vec3.js';
 
@@ -373,8 +373,7 @@ export class Ray {
     } else {
       data[5] = -1;
     }
-    if (typeof tMax !== 'number' || Number.isNaN(tMax)) throw new TypeError(`Ray: tMax must be a number, got ${String(tMax)}`);
-    data[6] = tMax;
+    data[6] = checkFloat32(tMax, 'Ray', 'tMax');
   }
 
   /** The ray a {@link toJSON} result describes (also after `JSON.stringify`/`JSON.parse`). TypeError/RangeError on any other shape. */

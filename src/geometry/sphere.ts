@@ -7,7 +7,7 @@
  * measured from the stored centre and rounded up). Free functions take structural types
  * ({@link SphereLike}); the {@link Sphere} class (last in this file) holds one `Float32Array(4)`.
  */
-import { checkNumbers, fromJSONNumber, INSPECT, toJSONNumber } from '../core/scalar.js';
+import { checkFloat32, checkNumbers, float32Up, fromJSONNumber, INSPECT, toJSONNumber } from '../core/scalar.js';
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import type { RayLike } from './ray.js';
 import type { AABBLike } from './aabb.js';
@@ -29,13 +29,12 @@ export interface MutableSphereLike {
 // a distance computed in double from stored inputs is within a few 2^-53 of the exact one; this
 // relative factor covers it before the radius is rounded up to the storage type
 const DOUBLE_PAD = 1 + 2 ** -50;
-const F32_UP = 1 + 2 ** -23;
 
-/** Stores `r` (padded for double error) as `out.radius`, rounded up if the storage rounded it down. */
+/** Stores `r` (padded for double error) as `out.radius`, stepped to the next float32 up if the storage rounded it down. */
 function storeRadiusUp(out: MutableSphereLike, r: number): void {
   const rr = r * DOUBLE_PAD;
   out.radius = rr;
-  if (out.radius < rr) out.radius = Math.fround(rr * F32_UP);
+  if (out.radius < rr) out.radius = float32Up(rr);
 }
 
 /** A new empty sphere (a {@link Sphere}). */
@@ -372,6 +371,13 @@ export interface SphereJSON {
   radius: number | string;
 }
 
+// The packed points of a factory: finite numbers (scalar.checkNumbers), a whole number of points.
+function checkPacked(points: unknown, where: string): ArrayLike<number> {
+  const n = points !== null && typeof points === 'object' && typeof (points as ArrayLike<number>).length === 'number' ? (points as ArrayLike<number>).length : 0;
+  if (n % 3 !== 0) throw new RangeError(`${where}: points must hold x, y, z per point (a multiple of 3 numbers), got ${n}`);
+  return checkNumbers(points, n, where, 'points');
+}
+
 /**
  * A sphere stored in one `Float32Array(4)`: `center` (a {@link Vec3} view of `data[0..2]`) and
  * `radius` (`data[3]`). With no arguments it is the empty sphere. Methods forward to the free
@@ -383,7 +389,7 @@ export class Sphere {
   /** The centre (a view of `data[0..2]`). */
   readonly center: Vec3;
 
-  constructor(center?: ReadonlyNumArray, radius?: number) {
+  constructor(center?: ReadonlyNumArray | Iterable<number>, radius?: number) {
     const data = new Float32Array(4);
     this.data = data;
     this.center = Vec3.view(data.buffer, 0);
@@ -392,10 +398,9 @@ export class Sphere {
       return;
     }
     if (center === undefined || radius === undefined) throw new TypeError('Sphere: give both center and radius, or neither');
-    checkNumbers(center, 3, 'Sphere', 'center');
-    if (typeof radius !== 'number' || Number.isNaN(radius)) throw new TypeError(`Sphere: radius must be a number, got ${String(radius)}`);
-    data[0] = center[0]; data[1] = center[1]; data[2] = center[2];
-    data[3] = radius;
+    const c = checkNumbers(center, 3, 'Sphere', 'center');
+    data[0] = c[0]; data[1] = c[1]; data[2] = c[2];
+    data[3] = checkFloat32(radius, 'Sphere', 'radius');
   }
 
   /** The radius (stored as float32; negative for the empty sphere). */
@@ -408,15 +413,17 @@ export class Sphere {
 
   /** The fast bounding sphere of packed points (see {@link fromPoints}). */
   static fromPoints(points: ReadonlyNumArray): Sphere {
-    return fromPoints(new Sphere(), points);
+    return fromPoints(new Sphere(), checkPacked(points, 'Sphere.fromPoints'));
   }
   /** The minimal bounding sphere of packed points (see {@link fromPointsMinimal}). */
   static fromPointsMinimal(points: ReadonlyNumArray): Sphere {
-    return fromPointsMinimal(new Sphere(), points);
+    return fromPointsMinimal(new Sphere(), checkPacked(points, 'Sphere.fromPointsMinimal'));
   }
-  /** The sphere around a box (see {@link fromAABB}). */
+  /** The sphere around a box (see {@link fromAABB}); its corners are validated as `AABB`'s (±Infinity allowed). */
   static fromAABB(box: AABBLike): Sphere {
-    return fromAABB(new Sphere(), box);
+    if (box === null || typeof box !== 'object') throw new TypeError(`Sphere.fromAABB: box must be { min, max }, got ${box === null ? 'null' : typeof box}`);
+    const min = checkNumbers(box.min, 3, 'Sphere.fromAABB', 'box.min', true), max = checkNumbers(box.max, 3, 'Sphere.fromAABB', 'box.max', true);
+    return fromAABB(new Sphere(), { min, max });
   }
   /** The sphere from its JSON form (see {@link toJSON}), bit for bit. */
   static fromJSON(json: SphereJSON): Sphere {

@@ -18,7 +18,7 @@ import { storeAxis } from '../geometry/boxbound.js';
 import { decompose, fromRotationTranslationScale } from '../core/mat4.js';
 import { angle as quatAngle, conjugate, dot as quatDot, multiply as quatMultiply, slerp } from '../core/quat.js';
 import { transformQuat } from '../core/vec3.js';
-import { checkNumbers, fromJSONNumbers, INSPECT, jsonObject, toJSONNumbers, type JSONNumber, fromJSONNumber, toJSONNumber, formatNumber } from '../core/scalar.js';
+import { checkFloat32, checkNumbers, fromJSONNumbers, INSPECT, jsonObject, toJSONNumbers, type JSONNumber, fromJSONNumber, toJSONNumber, formatNumber } from '../core/scalar.js';
 
 /**
  * Relative tightness target of {@link AnimatedTransform.motionBounds}: the step count doubles until
@@ -98,6 +98,8 @@ export class AnimatedTransform {
     for (let i = 0; i < 16; i++) { this.startKey[i] = k0[i]; this.endKey[i] = k1[i]; }
     if (typeof startTime !== 'number' || !Number.isFinite(startTime)) throw new TypeError(`AnimatedTransform: startTime must be a finite number, got ${String(startTime)}`);
     if (typeof endTime !== 'number' || !Number.isFinite(endTime)) throw new TypeError(`AnimatedTransform: endTime must be a finite number, got ${String(endTime)}`);
+    checkFloat32(startTime, 'AnimatedTransform', 'startTime');
+    checkFloat32(endTime, 'AnimatedTransform', 'endTime');
     if (endTime < startTime) throw new RangeError(`AnimatedTransform: endTime (${endTime}) must not be before startTime (${startTime})`);
     this.startTime = startTime;
     this.endTime = endTime;
@@ -133,6 +135,11 @@ export class AnimatedTransform {
     const where = 'AnimatedTransform.fromJSON';
     return new AnimatedTransform(fromJSONNumbers(o.start, 16, where, 'start', false), fromJSONNumber(o.startTime, where, 'startTime'),
       fromJSONNumbers(o.end, 16, where, 'end', false), fromJSONNumber(o.endTime, where, 'endTime'));
+  }
+
+  /** A copy: the same keys and times, so every field and every result is the same bit for bit. */
+  clone(): AnimatedTransform {
+    return new AnimatedTransform(this.startKey, this.startTime, this.endKey, this.endTime);
   }
 
   /** `{ start: [16 numbers], startTime, end: [16 numbers], endTime }`: the keys as given, −0 as the string `"-0"`. */

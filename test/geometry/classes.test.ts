@@ -1,5 +1,6 @@
 /**
- * The class contract of Ray, AABB and OBB (DESIGN.md, "Constructors, serialization and printing"):
+ * The class contract of Ray, AABB, OBB and Sphere, case by case (the contract over every class is
+ * test/house/classes.test.ts):
  * iterables copied exactly, factories that name a bad argument, JSON round trips bit for bit,
  * util.inspect by named parts, and allocating methods typed as the class.
  */
@@ -12,6 +13,7 @@ import { OBB } from '../../src/geometry/obb.js';
 import * as obb from '../../src/geometry/obb.js';
 import type { Vec3 } from '../../src/core/vec3.js';
 import { Mat3 } from '../../src/core/mat3.js';
+import { Sphere } from '../../src/geometry/sphere.js';
 
 const arr = (v: ArrayLike<number>) => Array.from(v);
 function* gen(...xs: number[]): Generator<number> {
@@ -38,6 +40,11 @@ describe('constructors copy iterables exactly', () => {
   it('new OBB(Set, generator, iterable rotation) stores what was validated', () => {
     const o = new OBB(new Set([1, 2, 3]), gen(4, 5, 6), gen(0, 1, 0, -1, 0, 0, 0, 0, 1));
     expect(arr(o.data)).toEqual([1, 2, 3, 4, 5, 6, 0, 1, 0, -1, 0, 0, 0, 0, 1]);
+  });
+
+  it('new Sphere(Set, r) stores the Set values (was [NaN, NaN, NaN, r])', () => {
+    expect(arr(new Sphere(new Set([1, 2, 3]), 1).data)).toEqual([1, 2, 3, 1]);
+    expect(arr(new Sphere(gen(4, 5, 6), 0.5).data)).toEqual([4, 5, 6, 0.5]);
   });
 
   it('a generator of the wrong length is a RangeError, of a string a TypeError', () => {

@@ -197,3 +197,16 @@ describe('Frustum class contract', () => {
     expect(f.intersectsSphere({ center: [0, 0, 0], radius: Infinity })).toBe(true);
   });
 });
+
+describe('Frustum copies what its factories make', () => {
+  it('clone and new Frustum(data) keep the infinite plane offsets of fromMatrix(diag(1e-40, 1e-40, 1e-40, 1)) and fromJSON', () => {
+    const m = [1e-40, 0, 0, 0, 0, 1e-40, 0, 0, 0, 0, 1e-40, 0, 0, 0, 0, 1].map(Math.fround);
+    const f = Frustum.fromMatrix(m);
+    expect(Array.from(f.data).some((x) => !Number.isFinite(x))).toBe(true);
+    const same = (a: Frustum, b: Frustum) => expect(Array.from(a.data).every((x, i) => Object.is(x, b.data[i]))).toBe(true);
+    same(f.clone(), f);
+    same(new Frustum(f.data), f);
+    const j = Frustum.fromJSON(JSON.parse(JSON.stringify(f)));
+    same(j.clone(), f);
+  });
+});

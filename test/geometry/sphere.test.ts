@@ -6,6 +6,7 @@ import { Sphere } from '../../src/geometry/sphere.js';
 import { Rng } from '../oracle/rng.js';
 import { report } from '../oracle/report.js';
 import { minimalRadiusBrute, raySphereExact } from '../oracle/sphere.js';
+import { add, cmp, exact, mul, sub, ZERO } from '../oracle/exact.js';
 
 function cloud(rng: Rng, n: number, kind: number): Float32Array {
   const p = new Float32Array(3 * n);
@@ -160,5 +161,33 @@ describe('sphere predicates and transform', () => {
     expect(Object.is(b.center[0], -0)).toBe(true);
     expect(Array.from(b.data)).toEqual(Array.from(s.data));
     expect(inspect(new Sphere([1, 2, 3], 4))).toBe('Sphere { center: (1, 2, 3), radius: 4 }');
+  });
+});
+
+describe('spheres contain their points at every scale', () => {
+  // exact: |p − c|² ≤ r² in rationals
+  const contains = (s: Sphere, p: ArrayLike<number>) => {
+    let d2 = ZERO;
+    for (let k = 0; k < 3; k++) { const e = sub(exact(p[k]), exact(s.center[k])); d2 = add(d2, mul(e, e)); }
+    return cmp(d2, mul(exact(s.radius), exact(s.radius))) <= 0;
+  };
+
+  it('fromAABB and fromPoints contain every corner and point at subnormal radii (2^-149 to 2^-126)', () => {
+    // the issue's repro: radius 2^-149 with corners √2·2^-149 away
+    const box = { min: [0, 0, 0], max: [2 ** -148, 2 ** -148, 0] };
+    const s = Sphere.fromAABB(box);
+    for (const corner of [[0, 0, 0], [2 ** -148, 2 ** -148, 0], [0, 2 ** -148, 0], [2 ** -148, 0, 0]]) expect(contains(s, corner)).toBe(true);
+    const rng = new Rng(5);
+    for (let i = 0; i < 500; i++) {
+      const u = 2 ** -(126 + rng.int(24));
+      const pts = Float32Array.from({ length: 3 * (2 + rng.int(6)) }, () => Math.fround(rng.int(9) * u));
+      for (const f of [Sphere.fromPoints, Sphere.fromPointsMinimal]) {
+        const t = f(pts);
+        for (let j = 0; j < pts.length; j += 3) expect(contains(t, pts.subarray(j, j + 3)), `${f.name} ${Array.from(pts)}`).toBe(true);
+      }
+      const lo = pts.subarray(0, 3), hi = Float32Array.from(lo, (x, k) => x + pts[3 + k] + u);
+      const b = Sphere.fromAABB({ min: lo, max: hi });
+      for (let m = 0; m < 8; m++) expect(contains(b, [0, 1, 2].map((k) => ((m >> k) & 1 ? hi[k] : lo[k])))).toBe(true);
+    }
   });
 });

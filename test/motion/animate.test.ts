@@ -289,8 +289,9 @@ describe('AnimatedTransform.interpolate', () => {
 
 describe('AnimatedTransform.motionBounds', () => {
   it('a box entirely above the float32 range stays above it: min the largest float32, max +Infinity', () => {
-    const K = composeTRS([3.5e38, -3.5e38, 0], [0, 0, 0, 1], [1, 1, 1]);
-    const out = new AnimatedTransform(K, 0, K, 1).motionBounds(new AABB(), { min: [0, 0, 0], max: [1, 1, 1] });
+    // keys within float32 (the one rule of the constructors), a box that they move beyond it
+    const K = composeTRS([3e38, -3e38, 0], [0, 0, 0, 1], [1, 1, 1]);
+    const out = new AnimatedTransform(K, 0, K, 1).motionBounds(new AABB(), { min: [1e38, -2e38, 0], max: [2e38, -1e38, 1] });
     expect(out.min[0]).toBe(3.4028234663852886e38);
     expect(out.max[0]).toBe(Infinity);
     expect(out.min[1]).toBe(-Infinity);
