@@ -940,12 +940,13 @@ export function perspectiveReverseZ<T extends NumArray>(out: T, fovy: number, as
 /**
  * OpenGL off-axis perspective projection (NDC depth −1..1): the near-plane window
  * `[left, right] × [bottom, top]` at `z = −near` maps to `[−1, 1]²`, `z = −near` to depth −1 and
- * `z = −far` to +1. `far = Infinity` or `null` gives the infinite limit. Same matrix as gl-matrix's
- * `frustum` (each entry one correctly rounded quotient where gl-matrix multiplies by a reciprocal).
+ * `z = −far` to +1. `far = Infinity` (the default, as in {@link perspective}) or `null` gives the
+ * infinite limit. Same matrix as gl-matrix's `frustum` for a finite `far` (each entry one correctly
+ * rounded quotient where gl-matrix multiplies by a reciprocal).
  * Assumes `left ≠ right`, `bottom ≠ top`, `0 < near < far`.
  * @returns `out`
  */
-export function frustum<T extends NumArray>(out: T, left: number, right: number, bottom: number, top: number, near: number, far: number | null): T {
+export function frustum<T extends NumArray>(out: T, left: number, right: number, bottom: number, top: number, near: number, far: number | null = Infinity): T {
   const dx = right - left, dy = top - bottom;
   let a: number, b: number;
   if (far === null || far === Infinity) {
@@ -963,12 +964,12 @@ export function frustum<T extends NumArray>(out: T, left: number, right: number,
 
 /**
  * Off-axis perspective projection with NDC depth 0..1 (WebGPU/Vulkan/D3D): as {@link frustum}, with
- * `z = −near` at depth 0 and `z = −far` at 1; `far = Infinity` or `null` gives the infinite limit.
+ * `z = −near` at depth 0 and `z = −far` at 1; `far = Infinity` (the default) or `null` gives the infinite limit.
  * Same matrix as wgpu-matrix 3.4.2's `mat4.frustum` (which is 0..1). Assumes `left ≠ right`,
  * `bottom ≠ top`, `0 < near < far`.
  * @returns `out`
  */
-export function frustumZO<T extends NumArray>(out: T, left: number, right: number, bottom: number, top: number, near: number, far: number | null): T {
+export function frustumZO<T extends NumArray>(out: T, left: number, right: number, bottom: number, top: number, near: number, far: number | null = Infinity): T {
   const dx = right - left, dy = top - bottom;
   let a: number, b: number;
   if (far === null || far === Infinity) {

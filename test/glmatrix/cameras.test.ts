@@ -76,6 +76,26 @@ describe('camera matrices are the peers\' matrices, element for element', () => 
     }
   });
 
+  it('frustum and frustumZO default far as perspective does: omitted, null and Infinity are the infinite limit (gl-matrix 3.4.4 frustum at far = 1e300 to 1e-15)', () => {
+    const rng = new Rng(1107);
+    for (let i = 0; i < 2000; i++) {
+      const [l, r, b, t, n] = frustumArgs(rng) as number[];
+      const omitted = mat4.frustum(new Float64Array(16), l, r, b, t, n);
+      expect(Array.from(omitted)).toEqual(Array.from(mat4.frustum(new Float64Array(16), l, r, b, t, n, Infinity)));
+      expect(Array.from(omitted)).toEqual(Array.from(mat4.frustum(new Float64Array(16), l, r, b, t, n, null)));
+      const zo = mat4.frustumZO(new Float64Array(16), l, r, b, t, n);
+      expect(Array.from(zo)).toEqual(Array.from(mat4.frustumZO(new Float64Array(16), l, r, b, t, n, null)));
+      const gl = glMat4.frustum(new Float64Array(16) as unknown as glMat4, l, r, b, t, n, 1e300) as unknown as Float64Array;
+      for (let k = 0; k < 16; k++) {
+        expect(Number.isNaN(omitted[k]) || Number.isNaN(zo[k])).toBe(false);
+        expect(Math.abs(omitted[k] - gl[k])).toBeLessThanOrEqual(1e-15 * Math.abs(gl[k]));
+      }
+      // the 0..1 limit: z = −near at depth 0, the far distances at 1
+      const w = -n * zo[11], z = -n * zo[10] + zo[14];
+      expect(Math.abs(z / w)).toBeLessThanOrEqual(1e-15);
+    }
+  });
+
   it('targetTo equals gl-matrix 3.4.4 targetTo when up is away from the view direction', () => {
     const bad = differences(N, 1106, (r) => {
       for (;;) {
