@@ -9,8 +9,8 @@
  */
 import type { NumArray, ReadonlyNumArray } from './scalar.js';
 import { EPSILON, HADAMARD_3, HADAMARD_4, Float32Class, SINGULAR_CONDITION, conditionBelow, hadamard3, checkFloat32Numbers, fillMatrixArguments, fromJSONNumbers, toJSONNumbers } from './scalar.js';
-import { eulerFromMatrix, eulerOrderError, fromMat3 as quatFromMat3 } from './quat.js';
-import type { EulerOrder } from './quat.js';
+import { fromMat3 as quatFromMat3 } from './quat.js';
+import { eulerFromMatrix, eulerOrderError, type EulerOrder } from './euler.js';
 
 /**
  * Where the near and far planes land in NDC depth: `'NO'` −1 and +1 (OpenGL, `perspective`,
