@@ -194,6 +194,12 @@ describe('triangle.intersectRay', () => {
         check({ origin: c0.origin, direction: m, tMax: rng.range(0, 3) }, c0.a, c0.b, c0.c);
         check({ origin: c0.origin, direction: back, tMax: Infinity }, c0.a, c0.b, c0.c);
         check({ origin: on, direction: c0.direction, tMax: Infinity }, c0.a, c0.b, c0.c);
+        // the edges of t: tMax 0 and negative, short and long directions
+        const tiny = Array.from(c0.direction, (x) => x * 1e-20), huge = Array.from(back, (x) => x * 1e20);
+        check({ origin: on, direction: c0.direction, tMax: 0 }, c0.a, c0.b, c0.c);
+        check({ origin: on, direction: back, tMax: -1e-300 }, c0.a, c0.b, c0.c);
+        check({ origin: c0.origin, direction: tiny, tMax: Infinity }, c0.a, c0.b, c0.c);
+        check({ origin: c0.origin, direction: huge, tMax: Infinity }, c0.a, c0.b, c0.c);
       }
     }
     // rays through shared edges and vertices: edge functions that round to 0
