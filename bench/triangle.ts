@@ -118,7 +118,7 @@ function accuracy(opts: AccuracyOptions): Accuracy[] {
       const got = Math.hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]), want = distanceToTriangle64(p, c.a, c.b, c.c);
       e.add(Math.abs(got - want) / Math.max(want, 1e-30));
     }
-    rows.push(e.summary(CLOSEST, 'raymath closestPoint (Ericson 5.1.5)', 'raymath', regime, 'relative distance error vs float64 reference'));
+    rows.push(e.summary(CLOSEST, 'raymath closestPoint (projection, else nearest edge)', 'raymath', regime, 'relative distance error vs float64 reference'));
   }
   return rows;
 }

@@ -185,9 +185,11 @@ export function intersectRayWith(ray: RayLike, a: ReadonlyNumArray, b: ReadonlyN
   // front face: counter-clockwise seen from the origin, i.e. normal · direction < 0, i.e. det · dz < 0
   if (cull && det > 0 === dz > 0) return Infinity;
   const inv = 1 / det;
-  let t = (e0 * (az * sz) + e1 * (bz * sz) + e2 * (cz * sz)) * inv;
-  // all three vertices strictly in front of the origin (exact signs): t > 0; else t is settled
-  const front = dz > 0 ? az > 0 && bz > 0 && cz > 0 : az < 0 && bz < 0 && cz < 0;
+  const za = az * sz, zb = bz * sz, zc = cz * sz;
+  let t = (e0 * za + e1 * zb + e2 * zc) * inv;
+  // all three vertices strictly in front of the origin (signs exact but for an underflow to 0,
+  // which only sends the case to settleDistance): t > 0 up to rounding; else t is settled
+  const front = za > 0 && zb > 0 && zc > 0;
   if (!(front && t >= 0 && t * T_MARGIN < ray.tMax)) {
     if (front && t > ray.tMax * T_MARGIN) return Infinity;
     t = settleDistance(t, ray, a, 0, b, 0, c, 0);
@@ -232,11 +234,13 @@ function rayTriangleHit(ray: RayLike, a: ReadonlyNumArray, b: ReadonlyNumArray, 
   const det = e0 + e1 + e2;
   if (cull && det > 0 === dz > 0) return Infinity;
   const sz = 1 / dz, inv = 1 / det;
-  const t = (e0 * (az * sz) + e1 * (bz * sz) + e2 * (cz * sz)) * inv;
-  const front = dz > 0 ? az > 0 && bz > 0 && cz > 0 : az < 0 && bz < 0 && cz < 0;
-  if (!(front && t >= 0 && t * T_MARGIN < ray.tMax)) {
-    if (front && t > ray.tMax * T_MARGIN) return Infinity;
-    return intersectRayWith(ray, a, b, c, outBary, cull);
+  const za = az * sz, zb = bz * sz, zc = cz * sz;
+  let t = (e0 * za + e1 * zb + e2 * zc) * inv;
+  if (!(za > 0 && zb > 0 && zc > 0 && t >= 0 && t * T_MARGIN < ray.tMax)) {
+    if (za > 0 && zb > 0 && zc > 0 && t > ray.tMax * T_MARGIN) return Infinity;
+    // the weights are final here (strict signs): only t is settled, as intersectRayWith does
+    t = settleDistance(t, ray, a, 0, b, 0, c, 0);
+    if (t === Infinity) return Infinity;
   }
   if (outBary !== undefined) {
     outBary[0] = e0 * inv;

@@ -315,10 +315,11 @@ export function intersectRayTriangles(outHit: NumArray, ray: RayLike, positions:
     const det = e0 + e1 + e2;
     if (det === 0) continue;
     const inv = 1 / det;
-    let t = (e0 * (az * sz) + e1 * (bz * sz) + e2 * (cz * sz)) * inv;
+    const za = az * sz, zb = bz * sz, zc = cz * sz;
+    let t = (e0 * za + e1 * zb + e2 * zc) * inv;
     // beyond the nearest hit so far: its settled t (at least min(t, tMax)) cannot be nearer
     if (t > tBest && best >= 0) continue;
-    const front = dz > 0 ? az > 0 && bz > 0 && cz > 0 : az < 0 && bz < 0 && cz < 0;
+    const front = za > 0 && zb > 0 && zc > 0;
     if (!(front && t >= 0 && t * T_MARGIN < tMax)) {
       if (front && t > tMax * T_MARGIN) continue;
       t = settleDistance(t, ray, positions, ia, positions, ib, positions, ic);
