@@ -14,6 +14,7 @@ import * as obb from '../../src/geometry/obb.js';
 import type { Vec3 } from '../../src/core/vec3.js';
 import { Mat3 } from '../../src/core/mat3.js';
 import { Sphere } from '../../src/geometry/sphere.js';
+import { Frustum } from '../../src/geometry/frustum.js';
 
 const arr = (v: ArrayLike<number>) => Array.from(v);
 function* gen(...xs: number[]): Generator<number> {
@@ -27,21 +28,7 @@ function expectSameBits(a: ArrayLike<number>, b: ArrayLike<number>) {
 const roundTrip = (x: unknown) => JSON.parse(JSON.stringify(x));
 
 describe('constructors copy iterables exactly', () => {
-  it('new AABB(Set, Set) stores the Set values, not NaN', () => {
-    const b = new AABB(new Set([1, 2, 3]), new Set([4, 5, 6]));
-    expect(arr(b.data)).toEqual([1, 2, 3, 4, 5, 6]);
-  });
-
-  it('new Ray(generator, generator) stores the generated values, not NaN', () => {
-    const r = new Ray(gen(1, 2, 3), gen(0, 1, 0), 5);
-    expect(arr(r.data)).toEqual([1, 2, 3, 0, 1, 0, 5]);
-  });
-
-  it('new OBB(Set, generator, iterable rotation) stores what was validated', () => {
-    const o = new OBB(new Set([1, 2, 3]), gen(4, 5, 6), gen(0, 1, 0, -1, 0, 0, 0, 0, 1));
-    expect(arr(o.data)).toEqual([1, 2, 3, 4, 5, 6, 0, 1, 0, -1, 0, 0, 0, 0, 1]);
-  });
-
+  // Set, generator and array-like copies of every class: test/house/classes.test.ts
   it('new Sphere(Set, r) stores the Set values (was [NaN, NaN, NaN, r])', () => {
     expect(arr(new Sphere(new Set([1, 2, 3]), 1).data)).toEqual([1, 2, 3, 1]);
     expect(arr(new Sphere(gen(4, 5, 6), 0.5).data)).toEqual([4, 5, 6, 0.5]);
@@ -75,6 +62,26 @@ describe('factories name a bad argument', () => {
     expect(() => OBB.fromAABB({ min: [0, 0], max: [1, 1, 1] })).toThrow(/box\.min must have 3 elements/);
     expect(() => OBB.fromPoints(undefined as unknown as number[])).toThrow(/OBB\.fromPoints: points/);
     expect(() => OBB.fromPoints([0, 0, NaN])).toThrow(/points\[2\]/);
+  });
+});
+
+describe('factories follow the one rule for finite values beyond float32 (RangeError naming the entry)', () => {
+  it('AABB, OBB, Sphere and Frustum factories refuse 1e39 (they stored ±Infinity or NaN)', () => {
+    const id = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
+    expect(() => AABB.fromPoints([0, 1e39, 0])).toThrow(/AABB\.fromPoints: points\[1\] = 1e\+39 is beyond the float32 range/);
+    expect(() => AABB.fromPoints([[0, 0, 0], [0, 0, -1e39]])).toThrow(RangeError);
+    expect(() => OBB.fromPoints([0, 0, 0, 1e39, 0, 0])).toThrow(/points\[3\]/);
+    expect(() => OBB.fromAABB({ min: [0, 0, 0], max: [1e39, 1, 1] })).toThrow(/box\.max\[0\]/);
+    expect(() => OBB.fromAABB({ min: [0, 0, 0], max: [1, 1, 1] }, id.map((x, i) => (i === 12 ? 1e39 : x)))).toThrow(/m\[12\]/);
+    expect(() => Sphere.fromPoints([0, 0, 0, 1e39, 0, 0])).toThrow(/Sphere\.fromPoints: points\[3\]/);
+    expect(() => Sphere.fromPointsMinimal([0, 0, 0, 0, -1e39, 0])).toThrow(RangeError);
+    expect(() => Sphere.fromAABB({ min: [0, 0, 0], max: [1, 1e39, 1] })).toThrow(/box\.max\[1\]/);
+    expect(() => Sphere.fromPoints([0, 0, NaN])).toThrow(TypeError);
+    expect(() => Sphere.fromPoints([0, 0])).toThrow(RangeError);
+    expect(() => Frustum.fromMatrix(id.map((x, i) => (i === 5 ? -1e39 : x)))).toThrow(/m\[5\]/);
+    // ±Infinity where the class allows it, and the largest float32, still pass
+    expect(Sphere.fromAABB({ min: [0, 0, 0], max: [Infinity, 1, 1] }).radius).toBe(Infinity);
+    expect(AABB.fromPoints([3.4028234663852886e38, 0, 0]).max[0]).toBe(3.4028234663852886e38);
   });
 });
 
