@@ -164,7 +164,8 @@ export function closestPoint<T extends NumArray>(out: T, p: ReadonlyNumArray, a:
   const nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
   const nn = nx * nx + ny * ny + nz * nz;
   if (nn > 0) {
-    // keep in sync with barycentric (the same weights, not divided by n · n)
+    // barycentric's weights, not divided by n · n: keep in sync with barycentric (test/geometry/triangle.test.ts
+    // "closestPoint decides its region by barycentric's weights")
     const pax = ax - px, pay = ay - py, paz = az - pz;
     const pbx = bx - px, pby = by - py, pbz = bz - pz;
     const pcx = cx - px, pcy = cy - py, pcz = cz - pz;

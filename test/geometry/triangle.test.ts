@@ -409,6 +409,29 @@ describe('triangle.closestPoint and area', () => {
     report({ module: 'triangle', fn: 'closestPoint', inputs: '1500 float32 slivers (height 1e-3 to 1e-7 of the length), points in, near and around', metric: 'distance error vs exact, relative to the length', worst: worst.value, samples: worst.count, bound: 1e-9 });
   });
 
+  it("closestPoint decides its region by barycentric's weights: the plane projection where all are ≥ 0, an edge point elsewhere", () => {
+    const rng = new Rng(44);
+    const q = new Float64Array(3), w = new Float64Array(3), wq = new Float64Array(3);
+    let inside = 0, outside = 0;
+    for (let i = 0; i < 4000; i++) {
+      const a = rng.vec3(), b = rng.vec3(), c = rng.vec3(), p = rng.vec3(-1.5, 1.5);
+      tri.barycentric(w, p, a, b, c);
+      tri.closestPoint(q, p, a, b, c);
+      tri.barycentric(wq, q, a, b, c);
+      if (w[0] >= 0 && w[1] >= 0 && w[2] >= 0) {
+        // q is p's projection: the same weights, and p − q along the normal
+        inside++;
+        for (let k = 0; k < 3; k++) expect(Math.abs(wq[k] - w[k])).toBeLessThanOrEqual(1e-9);
+      } else {
+        outside++;
+        expect(Math.min(Math.abs(wq[0]), Math.abs(wq[1]), Math.abs(wq[2]))).toBeLessThanOrEqual(1e-9);
+        expect(Math.min(wq[0], wq[1], wq[2])).toBeGreaterThanOrEqual(-1e-9);
+      }
+    }
+    expect(inside).toBeGreaterThan(300);
+    expect(outside).toBeGreaterThan(300);
+  });
+
   it("equals three's Triangle.closestPointToPoint to 1e-12 and handles vertex, edge and face regions", () => {
     const rng = new Rng(42);
     const q = new Float64Array(3), t3 = new THREE.Triangle(), p3 = new THREE.Vector3(), r3 = new THREE.Vector3();
