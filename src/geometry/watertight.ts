@@ -129,7 +129,7 @@ export function settleDistance(t: number, ray: RayLike, p: ReadonlyNumArray, ia:
   const bound = 2 * tErrorBound(mx, my, mzu, mzu * abs(sz), me, 1 / (e0 + e1 + e2));
   const low = front || t - bound > 0, high = t + bound <= tMax;
   if (low && high) return t > 0 ? t : 0;
-  if (t + bound < 0 || t - bound > tMax) return Infinity;
+  if ((!front && t + bound < 0) || t - bound > tMax) return Infinity;
   let finite = true;
   for (let k = 0; k < 3; k++) {
     if (!(Number.isFinite(o[k]) && Number.isFinite(d[k]) && Number.isFinite(p[ia + k]) && Number.isFinite(q[ib + k]) && Number.isFinite(r[ic + k]))) finite = false;
