@@ -7,7 +7,7 @@
  */
 import type { DepthConvention } from '../core/mat4.js';
 import { invert, multiply } from '../core/mat4.js';
-import { checkNumbers, formatNumber, formatTuple, fromJSONNumber, fromJSONNumbers, inspectable, jsonObject, toJSONNumber, toJSONNumbers, type JSONNumber } from '../core/scalar.js';
+import { checkFloat32, checkNumbers, formatNumber, formatTuple, fromJSONNumber, fromJSONNumbers, inspectable, jsonObject, toJSONNumber, toJSONNumbers, type JSONNumber } from '../core/scalar.js';
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import { Vec3, divideByW } from '../core/vec3.js';
 
@@ -415,8 +415,7 @@ export class Ray extends /*@__PURE__*/ inspectable<Ray>(inspectRay) {
     } else {
       data[5] = -1;
     }
-    if (typeof tMax !== 'number' || Number.isNaN(tMax)) throw new TypeError(`Ray: tMax must be a number, got ${String(tMax)}`);
-    data[6] = tMax;
+    data[6] = checkFloat32(tMax, 'Ray', 'tMax');
   }
 
   /** The ray a {@link toJSON} result describes (also after `JSON.stringify`/`JSON.parse`). TypeError/RangeError on any other shape. */

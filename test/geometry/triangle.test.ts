@@ -1,11 +1,12 @@
 import { describe, expect, it } from 'vitest';
 import * as THREE from 'three';
 import * as tri from '../../src/geometry/triangle.js';
+import { intersectRayWith } from '../../src/geometry/watertight.js';
 import { Ray } from '../../src/geometry/ray.js';
 import { Rng } from '../oracle/rng.js';
 import { Worst, expectNoNaN } from '../oracle/assert.js';
-import { exact, cross3, sub, mul, add, div, sign, toNumber, type Rational } from '../oracle/exact.js';
-import { aimedRays, distanceToTriangle64, exactRayTriangle, triangleCases, triangleOf, TRIANGLE_REGIMES, watertightMeshes } from '../oracle/triangle.js';
+import { exact, cross3, sub, mul, add, div, sign, cmp, toNumber, type Rational } from '../oracle/exact.js';
+import { aimedRays, distanceToTriangle64, exactDistanceToTriangle, exactLineTriangle, exactRayTriangle, triangleCases, triangleOf, TRIANGLE_REGIMES, watertightMeshes } from '../oracle/triangle.js';
 import { report } from '../oracle/report.js';
 
 const ray = (o: number[], d: number[], tMax = Infinity) => ({ origin: o, direction: d, tMax });
@@ -66,6 +67,81 @@ describe('triangle.intersectRay', () => {
     expect(worst).toBeLessThanOrEqual(1e-10);
   });
 
+  it('an origin exactly on the triangle is a hit at t = 0 exactly, also for tMax = 0; a negative tMax never hits', () => {
+    // the issue's repros: t was Infinity for tMax = 0 (2.1e-17 for tMax = Infinity), and 0 for tMax = −1e-300
+    const A = [0, 0, 0], B = [4, 0, 0], C = [0, 4, 0];
+    // direction z > 0: a back face (culled by intersectRayFrontFace); z < 0: the front face
+    for (const tMax of [0, Infinity]) {
+      expect(tri.intersectRay(ray([1, 2, 0], [3, -1, 2], tMax), A, B, C)).toBe(0);
+      expect(tri.intersectRay(ray([1, 2, 0], [-3, 1, -2], tMax), A, B, C)).toBe(0);
+      expect(tri.intersectRayFrontFace(ray([1, 2, 0], [-3, 1, -2], tMax), A, B, C)).toBe(0);
+      expect(tri.intersectRayFrontFace(ray([1, 2, 0], [3, -1, 2], tMax), A, B, C)).toBe(Infinity);
+    }
+    const P = [-3, -2, 3], Q = [-1, 3, 3], R = [-4, 2, -2];
+    for (const tMax of [-1e-300, -1, -Infinity]) {
+      expect(tri.intersectRay(ray([-3, 1.25, 0.5], [-2, 3, -1], tMax), P, Q, R)).toBe(Infinity);
+      expect(tri.intersectRay(ray([-3, 1.25, 0.5], [2, -3, 1], tMax), P, Q, R)).toBe(Infinity);
+    }
+    expect(tri.intersectRay(ray([-3, 1.25, 0.5], [-2, 3, -1], 0), P, Q, R)).toBe(0);
+  });
+
+  it('a triangle behind the origin is a miss however short the direction (s·[1, 0.3, 0.2], s down to 1e-300)', () => {
+    const A = [-1, -1, -1], B = [-1, 2, -1], C = [-1, -1, 2];
+    for (const s of [1, 1e-10, 1e-20, 1e-30, 1e-100, 1e-300, 1e20]) {
+      const d = [s, 0.3 * s, 0.2 * s];
+      expect(tri.intersectRay(ray([0, 0, 0], d), A, B, C), `s = ${s}`).toBe(Infinity);
+      expect(tri.intersectRayFrontFace(ray([0, 0, 0], d), A, B, C), `s = ${s}`).toBe(Infinity);
+      // and the same triangle ahead is hit at t = 1/s (units of the direction)
+      const back = [-s, -0.3 * s, -0.2 * s];
+      expect(tri.intersectRay(ray([0, 0, 0], back), A, B, C) * s).toBeCloseTo(1, 12);
+    }
+  });
+
+  it('a crossing is a hit iff the exact t lies in [0, tMax] (origins on, near, behind the triangle; scaled directions; tMax at 0, at t, negative)', { timeout: 60_000 }, () => {
+    const rng = new Rng(17);
+    let n = 0, hits = 0, zeros = 0, misses = 0;
+    const w = new Float64Array(3);
+    for (let i = 0; i < 400; i++) {
+      const small = i % 2 === 0;
+      const P = [0, 1, 2].map(() => (small ? Float32Array.from([0, 1, 2].map(() => rng.int(201) - 100)) : rng.vec3(-3, 3)));
+      const [A, B, C] = P;
+      const s = [1 / 4, 1 / 8, 1 / 2, 3 / 16][i % 4], r = [1 / 8, 1 / 2, 1 / 4, 5 / 32][i % 4];
+      const on = [0, 1, 2].map((k) => A[k] + s * (B[k] - A[k]) + r * (C[k] - A[k]));
+      const u = rng.unitVec3();
+      // on the plane (exactly for the integer triangles), a float32 rounding of it, a step off it
+      const origins = [on, Array.from(Float32Array.from(on)), on.map((x, k) => x + 1e-9 * u[k]), on.map((x, k) => x - 1e-3 * u[k])];
+      for (const o of origins) {
+        const dir = rng.unitVec3();
+        for (const scale of [1, 1e-10, 1e-25, 1e15]) {
+          const d = [dir[0] * scale, dir[1] * scale, dir[2] * scale];
+          const e = exactLineTriangle(o, d, A, B, C);
+          if (e.t === null || !(Math.min(...e.bary) > 1e-3)) continue;
+          const tx = toNumber(e.t);
+          const tMaxes = [Infinity, 0, -1e-300, Math.abs(tx), tx, tx * (1 + 2 ** -52), tx * (1 - 2 ** -52), rng.range(0, 2) / scale];
+          for (const tMax of tMaxes) {
+            w.fill(NaN);
+            const t = tri.intersectRay(ray(o, d, tMax), A, B, C, w);
+            const front = tri.intersectRayFrontFace(ray(o, d, tMax), A, B, C);
+            expect(front === t || front === Infinity).toBe(true);
+            n++;
+            const want = sign(e.t) >= 0 && (tMax === Infinity || (tMax >= 0 && cmp(e.t, exact(tMax)) <= 0));
+            expect(t !== Infinity, `o ${o}, d ${d}, tMax ${tMax}, exact t ${tx}`).toBe(want);
+            if (t === Infinity) { misses++; continue; }
+            hits++;
+            expect(t).toBeGreaterThanOrEqual(0);
+            expect(t).toBeLessThanOrEqual(tMax);
+            expectNoNaN(w, 'bary');
+            if (sign(e.t) === 0) { expect(Object.is(t, 0)).toBe(true); zeros++; }
+          }
+        }
+      }
+    }
+    expect(n).toBeGreaterThan(8000);
+    expect(hits).toBeGreaterThan(2000);
+    expect(misses).toBeGreaterThan(2000);
+    expect(zeros).toBeGreaterThan(300);
+  });
+
   it("settles an edge function that rounds to 0 by its exact sign (the origin 2^-60 outside edge bc misses)", () => {
     // in the ray's frame (d = +z, origin 0): b_x·c_y and b_y·c_x round to the same double
     const A = [1, -1, 1], B = [1 + 2 ** -30, 1 + 2 ** -29, 1], C = [-1, -(1 + 2 ** -30), 1];
@@ -101,7 +177,7 @@ describe('triangle.intersectRay', () => {
       for (const cull of [false, true]) {
         w1.fill(NaN); w2.fill(NaN);
         const t = cull ? tri.intersectRayFrontFace(r, A, B, C, w1) : tri.intersectRay(r, A, B, C, w1);
-        expect(t).toBe(tri.intersectRayWith(r, A, B, C, w2, cull));
+        expect(t).toBe(intersectRayWith(r, A, B, C, w2, cull));
         expect(Array.from(w1)).toEqual(Array.from(w2));
         n++;
         if (t !== Infinity) hits++;
@@ -118,6 +194,12 @@ describe('triangle.intersectRay', () => {
         check({ origin: c0.origin, direction: m, tMax: rng.range(0, 3) }, c0.a, c0.b, c0.c);
         check({ origin: c0.origin, direction: back, tMax: Infinity }, c0.a, c0.b, c0.c);
         check({ origin: on, direction: c0.direction, tMax: Infinity }, c0.a, c0.b, c0.c);
+        // the edges of t: tMax 0 and negative, short and long directions
+        const tiny = Array.from(c0.direction, (x) => x * 1e-20), huge = Array.from(back, (x) => x * 1e20);
+        check({ origin: on, direction: c0.direction, tMax: 0 }, c0.a, c0.b, c0.c);
+        check({ origin: on, direction: back, tMax: -1e-300 }, c0.a, c0.b, c0.c);
+        check({ origin: c0.origin, direction: tiny, tMax: Infinity }, c0.a, c0.b, c0.c);
+        check({ origin: c0.origin, direction: huge, tMax: Infinity }, c0.a, c0.b, c0.c);
       }
     }
     // rays through shared edges and vertices: edge functions that round to 0
@@ -301,6 +383,53 @@ describe('triangle.closestPoint and area', () => {
       worst.expectAtMost(1e-12, `closestPoint distance, ${regime}`);
       report({ module: 'triangle', fn: 'closestPoint', inputs: `3000 float32 points, ${regime}`, metric: 'relative distance error vs float64', worst: worst.value, samples: worst.count, bound: 1e-12 });
     }
+  });
+
+  it('closestPoint is the nearest point on slivers: within 1e-9 of the length of the exact distance (heights 1e-3 to 1e-7 of the length, large coordinates)', () => {
+    // the issue's repro: p inside the sliver (weights 0.25, 0.34, 0.41) was answered 293 away
+    const q = new Float64Array(3);
+    tri.closestPoint(q, [-2048, 0, 0.24995], [-8192, 0, 1], [0, 0, 0], [-1, 0, 0]);
+    expect(Math.hypot(q[0] + 2048, q[1], q[2] - 0.24995)).toBeLessThan(1e-9);
+    const rng = new Rng(43);
+    const worst = new Worst();
+    for (let i = 0; i < 1500; i++) {
+      const L = 2 ** rng.int(14), h = L * 10 ** -(3 + rng.int(5));
+      const a = rng.vec3(-L, L), b = rng.vec3(-L, L);
+      const s = rng.range(-0.2, 1.2), up = rng.unitVec3();
+      const c = Float32Array.from([0, 1, 2].map((k) => a[k] + s * (b[k] - a[k]) + h * up[k]));
+      // points in the sliver, near it and around it
+      const w0 = rng.range(-0.1, 1), w1 = rng.range(-0.1, 1 - w0), w2 = 1 - w0 - w1, off = rng.unitVec3(), r = [0, h, L * 1e-3, L][i % 4];
+      const p = Float32Array.from([0, 1, 2].map((k) => w0 * a[k] + w1 * b[k] + w2 * c[k] + r * off[k]));
+      tri.closestPoint(q, p, a, b, c);
+      expectNoNaN(q, 'closestPoint');
+      const got = Math.hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]), want = exactDistanceToTriangle(p, a, b, c);
+      worst.add(Math.abs(got - want) / L, { p, a, b, c });
+    }
+    worst.expectAtMost(1e-9, 'closestPoint distance on slivers, relative to the triangle size');
+    report({ module: 'triangle', fn: 'closestPoint', inputs: '1500 float32 slivers (height 1e-3 to 1e-7 of the length), points in, near and around', metric: 'distance error vs exact, relative to the length', worst: worst.value, samples: worst.count, bound: 1e-9 });
+  });
+
+  it("closestPoint decides its region by barycentric's weights: the plane projection where all are ≥ 0, an edge point elsewhere", () => {
+    const rng = new Rng(44);
+    const q = new Float64Array(3), w = new Float64Array(3), wq = new Float64Array(3);
+    let inside = 0, outside = 0;
+    for (let i = 0; i < 4000; i++) {
+      const a = rng.vec3(), b = rng.vec3(), c = rng.vec3(), p = rng.vec3(-1.5, 1.5);
+      tri.barycentric(w, p, a, b, c);
+      tri.closestPoint(q, p, a, b, c);
+      tri.barycentric(wq, q, a, b, c);
+      if (w[0] >= 0 && w[1] >= 0 && w[2] >= 0) {
+        // q is p's projection: the same weights, and p − q along the normal
+        inside++;
+        for (let k = 0; k < 3; k++) expect(Math.abs(wq[k] - w[k])).toBeLessThanOrEqual(1e-9);
+      } else {
+        outside++;
+        expect(Math.min(Math.abs(wq[0]), Math.abs(wq[1]), Math.abs(wq[2]))).toBeLessThanOrEqual(1e-9);
+        expect(Math.min(wq[0], wq[1], wq[2])).toBeGreaterThanOrEqual(-1e-9);
+      }
+    }
+    expect(inside).toBeGreaterThan(300);
+    expect(outside).toBeGreaterThan(300);
   });
 
   it("equals three's Triangle.closestPointToPoint to 1e-12 and handles vertex, edge and face regions", () => {
