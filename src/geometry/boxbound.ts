@@ -15,7 +15,21 @@
  * the exact one (the `2^-20` slack absorbs the rounding of the widening itself). A minimum above
  * the float32 range is stored as the largest float32 (not +∞), a maximum below it as its negative,
  * so a box beyond the range stays on the correct side. A `Float64Array` or plain-array destination
- * keeps the double result `v` unchanged.
+ * keeps the double result `v` unchanged. This padded bound serves boxes with an infinite side,
+ * projective matrices and, in the affine case below, inputs that are not float32 values.
+ *
+ * The tightest conservative box (affine `m`, finite box, float32 destination). Each bound is
+ * `S = t + Σ_j p_j` with `p_j` the smaller (or larger) of `m_ij·min_j`, `m_ij·max_j`; the stored
+ * bound is `S` rounded to float32 downward (minimum) or upward (maximum): the smallest float32 box
+ * that contains the exact image. The fast path rounds the double sum `v` to the nearest float32
+ * `g` and compares `d = v − g` with the sum's error bound `err`: `d > err` puts `S` strictly between
+ * `g` and the next float32 up, `d < −err` strictly between the one below and `g` (|d| is at most
+ * half a float32 spacing); the step to a neighbour is `fround(g ± max(|g|·(2^-24 + 2^-27), 2^-149))`
+ * (rounding to nearest from beyond the midpoint, short of the next one; Rump, Zimmermann, Boldo and
+ * Melquiond, "Computing predecessor and successor in rounding to nearest", BIT 49, 2009). Any other
+ * `d`, or a bound beyond the float32 range, takes {@link boundAffineTight}: a float32 × float32
+ * product is exact in double, so `S` is a sum of four doubles, rewritten exactly by cascades of
+ * TwoSum (Knuth, TAOCP vol. 2 §4.2.2) until its direction from a float32 is decided.
  */
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 
@@ -147,4 +161,86 @@ export function boundCorners(
   storeAxis(lo, loAt, hi, hiAt, nx, fx, 0, f32);
   storeAxis(lo, loAt + 1, hi, hiAt + 1, ny, fy, 0, f32);
   storeAxis(lo, loAt + 2, hi, hiAt + 2, nz, fz, 0, f32);
+}
+
+/** `2^-24 + 2^-27`: `fround(g ± |g|·F32_STEP)` is the float32 neighbour of a float32 `g` (module comment). */
+export const F32_STEP = 2 ** -24 + 2 ** -27;
+
+/**
+ * The float32 next to the float32 `g` upward (`up`) or downward, for finite `g` (module comment).
+ * Used by the cold path; the hot paths write it out.
+ */
+function stepF32(g: number, up: boolean): number {
+  const w = F32_STEP * (g < 0 ? -g : g), s = w > FLOAT32_TINY ? w : FLOAT32_TINY;
+  return Math.fround(up ? g + s : g - s);
+}
+
+/**
+ * `a + b + c + d` computed exactly (doubles whose sums do not overflow) and rounded to float32
+ * upward (`up`: the smallest float32 ≥ it, +Infinity above the range) or downward (the largest
+ * float32 ≤ it, −Infinity below). TwoSum cascades rewrite the sum without changing its value until
+ * the leading term approximates it to 2^-29 (then its nearest float32 `g` is the answer or a
+ * neighbour), then until the sign of the sum minus `g` shows; each cascade shrinks the remainder's
+ * magnitude by 2^-21 or more, so both loops end.
+ */
+// TwoSum: Knuth, TAOCP vol. 2 §4.2.2 (Theorem B); the cascade is Ogita, Rump and Oishi's VecSum (2005).
+export function roundSum4(a: number, b: number, c: number, d: number, up: boolean): number {
+  let s: number, z: number, p: number, q: number, r: number;
+  for (;;) {
+    s = a + b; z = s - a; p = a - (s - z) + (b - z);
+    a = s; s = a + c; z = s - a; q = a - (s - z) + (c - z);
+    a = s; s = a + d; z = s - a; r = a - (s - z) + (d - z);
+    const e = (p < 0 ? -p : p) + (q < 0 ? -q : q) + (r < 0 ? -r : r);
+    if (!(e > 2 ** -30 * (s < 0 ? -s : s))) break; // (a NaN input ends it too)
+    a = s; b = p; c = q; d = r;
+  }
+  const g = Math.fround(s);
+  // |sum − s| < 2^-29·|s|: beyond the float32 range when g is
+  if (g === Infinity) return up ? g : FLOAT32_MAX;
+  if (g === -Infinity) return up ? -FLOAT32_MAX : g;
+  // the sign of sum − g = (s − g) + p + q + r, where s − g is exact (g within half a float32 spacing of s)
+  a = s - g; b = p; c = q; d = r;
+  for (;;) {
+    s = a + b; z = s - a; p = a - (s - z) + (b - z);
+    a = s; s = a + c; z = s - a; q = a - (s - z) + (c - z);
+    a = s; s = a + d; z = s - a; r = a - (s - z) + (d - z);
+    const e = (p < 0 ? -p : p) + (q < 0 ? -q : q) + (r < 0 ? -r : r);
+    if (!(e !== 0 && (s < 0 ? -s : s) <= 2 * e)) break;
+    a = s; b = p; c = q; d = r;
+  }
+  if (up) return s > 0 ? stepF32(g, true) : g;
+  return s < 0 ? stepF32(g, false) : g;
+}
+
+/**
+ * The cold path of the tightest affine bound (module comment) for a finite box and affine `m`:
+ * each bound's four terms summed exactly and rounded outward to float32 when the box and
+ * `m[0..2, 4..6, 8..10, 12..14]` are float32 values (their products are then exact); otherwise
+ * the padded bound. Writes float32 values (the caller's destination is a `Float32Array`).
+ */
+export function boundAffineTight(
+  lo: NumArray, loAt: number, hi: NumArray, hiAt: number,
+  x0: number, y0: number, z0: number, x1: number, y1: number, z1: number, m: ReadonlyNumArray,
+): void {
+  const fr = Math.fround;
+  let exact = fr(x0) === x0 && fr(y0) === y0 && fr(z0) === z0 && fr(x1) === x1 && fr(y1) === y1 && fr(z1) === z1;
+  for (let k = 0; k < 15 && exact; k++) if ((k & 3) !== 3 && fr(m[k]) !== m[k]) exact = false;
+  for (let r = 0; r < 3; r++) {
+    const kx = m[r], ky = m[4 + r], kz = m[8 + r], t = m[12 + r];
+    let a = kx * x0, b = kx * x1;
+    const nx = a < b ? a : b, fx = a < b ? b : a;
+    a = ky * y0; b = ky * y1;
+    const ny = a < b ? a : b, fy = a < b ? b : a;
+    a = kz * z0; b = kz * z1;
+    const nz = a < b ? a : b, fz = a < b ? b : a;
+    if (exact) {
+      lo[loAt + r] = roundSum4(nx, ny, nz, t, false);
+      hi[hiAt + r] = roundSum4(fx, fy, fz, t, true);
+    } else {
+      const ax = x0 < 0 ? -x0 : x0, bx = x1 < 0 ? -x1 : x1, ay = y0 < 0 ? -y0 : y0, by = y1 < 0 ? -y1 : y1;
+      const az = z0 < 0 ? -z0 : z0, bz = z1 < 0 ? -z1 : z1;
+      const err = AFFINE_SUM_ERROR * (Math.abs(kx) * (ax + bx) + Math.abs(ky) * (ay + by) + Math.abs(kz) * (az + bz) + Math.abs(t)) + FLOAT32_TINY;
+      storeAxis(lo, loAt + r, hi, hiAt + r, nx + ny + nz + t, fx + fy + fz + t, err, true);
+    }
+  }
 }

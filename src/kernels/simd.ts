@@ -8,8 +8,9 @@
  * The matrix and the ray are small: any array-likes.
  *
  * Which kernels run in SIMD: `transformPoints` (affine and projective), `transformVectors`,
- * `transformNormals`, `transformBoxes` with an affine matrix (a box with an infinite or NaN side
- * goes to the JS cold path of `aabb.transform` for that box alone; a projective matrix runs the
+ * `transformNormals`, `transformBoxes` with an affine matrix (a box with an infinite or NaN side,
+ * or a bound too close to a float32 for the fast rounding, goes to the JS cold path of
+ * `aabb.transform` for that box alone; a projective matrix runs the
  * whole call in JS), `intersectRayBoxes` (distances into a `Float64Array` from `arena.allocF64`),
  * `cullBoxes` (the mask a `Uint8Array` from `arena.allocU8`).
  *
@@ -24,7 +25,7 @@ import type { RayLike } from '../geometry/ray.js';
 import { RAY_FAR_PAD } from '../geometry/aabb.js';
 import { CULL_PAD, CULL_PAD_FLOOR } from '../geometry/frustum.js';
 import type { FrustumLike } from '../geometry/frustum.js';
-import { AFFINE_SUM_ERROR, FLOAT32_MAX, FLOAT32_TINY, FLOAT32_WIDEN, boundUnbounded } from '../geometry/boxbound.js';
+import { AFFINE_SUM_ERROR, F32_STEP, FLOAT32_TINY, boundAffineTight, boundUnbounded } from '../geometry/boxbound.js';
 import * as batch from './batch.js';
 import { SIMD_MODULE_BASE64 } from './simd-module.js';
 import { simdSwitch } from './simd-switch.js';
@@ -48,7 +49,7 @@ export const supported: boolean = /* @__PURE__ */ probe();
 
 /** Bytes at the start of an arena's memory that the kernels use as scratch (see simd.wat). */
 const SCRATCH = 1024;
-/** Where in the scratch doubles the outward rounding's constants go (simd.wat: bytes 960..991). */
+/** Where in the scratch doubles the box rounding's constants go (simd.wat: bytes 960..983). */
 const ROUNDING_AT = 120;
 /** Allocations start on 16-byte boundaries (4 float32 elements). */
 const ALIGN = 16;
@@ -70,7 +71,7 @@ interface Instance {
   k: Exports;
   scratch: Float64Array;
   heap: Float32Array;
-  /** The matrix of the running `transformBoxes` call, for the unbounded-box cold path. */
+  /** The matrix of the running `transformBoxes` call, for the cold paths. */
   m: ReadonlyNumArray | undefined;
 }
 
@@ -97,12 +98,16 @@ function instantiate(bytes: number): WebAssembly.Memory {
     const i = from >> 2, o = to >> 2;
     boundUnbounded(heap, o, heap, o + 3, heap[i], heap[i + 1], heap[i + 2], heap[i + 3], heap[i + 4], heap[i + 5], state.m as ReadonlyNumArray, true, true);
   };
-  state.k = new WebAssembly.Instance(compile(), { env: { memory, unbounded } }).exports as unknown as Exports;
-  // transformBoxes's outward rounding reads boxbound.ts's constants from here (the rule stays there)
+  // the JS cold path of transformBoxes for one box with a bound the fast rounding leaves undecided, as in batch
+  const tight = (from: number, to: number): void => {
+    const i = from >> 2, o = to >> 2;
+    boundAffineTight(heap, o, heap, o + 3, heap[i], heap[i + 1], heap[i + 2], heap[i + 3], heap[i + 4], heap[i + 5], state.m as ReadonlyNumArray);
+  };
+  state.k = new WebAssembly.Instance(compile(), { env: { memory, unbounded, tight } }).exports as unknown as Exports;
+  // transformBoxes's rounding reads boxbound.ts's constants from here (the rule stays there)
   state.scratch[ROUNDING_AT] = AFFINE_SUM_ERROR;
-  state.scratch[ROUNDING_AT + 1] = FLOAT32_WIDEN;
+  state.scratch[ROUNDING_AT + 1] = F32_STEP;
   state.scratch[ROUNDING_AT + 2] = FLOAT32_TINY;
-  state.scratch[ROUNDING_AT + 3] = FLOAT32_MAX;
   instances.set(memory.buffer, state);
   return memory;
 }
@@ -231,10 +236,10 @@ export function transformNormals<T extends NumArray>(out: T, normals: ReadonlyNu
 }
 
 /**
- * As `batch.transformBoxes`, the outward rounding into a `Float32Array` included (each bound
- * widened by its double error bound and kept on its side of the float32 range, boxbound.ts).
- * SIMD for an affine `m`; a box with an infinite or NaN side takes the JS cold path for that box;
- * a projective `m` runs the whole call in JS. Returns `out`.
+ * As `batch.transformBoxes`, bit for bit: the tightest float32 box of each image (boxbound.ts).
+ * SIMD for an affine `m`; a box with an infinite or NaN side, or with a bound the fast rounding
+ * leaves undecided, takes the JS cold path for that box; a projective `m` runs the whole call in
+ * JS. Returns `out`.
  */
 export function transformBoxes<T extends NumArray>(out: T, boxes: ReadonlyNumArray, m: ReadonlyNumArray, count?: number): T {
   const n = checkCount('simd.transformBoxes', count, available(boxes.length, out.length, 6));

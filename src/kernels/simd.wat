@@ -8,7 +8,7 @@
 ;; `f64x2.pmin b a` and `a < b ? b : a` is `f64x2.pmax a b` (the pseudo-min/max are exactly those
 ;; ternaries, NaN and signed zeros included). The steps a change of batch.ts must be mirrored in
 ;; are isolated and marked: the one rounding per result (`f32x4.demote_f64x2_zero` just before each
-;; store, and $storeBox0/1), the outward rounding of box bounds before it (`(; outward rounding ;)`
+;; store, and $storeBox0/1), the tightest rounding of box bounds before it (`(; tightest box ;)`
 ;; and `(; beyond float32 ;)`, constants written by the caller from geometry/boxbound.ts), the far
 ;; pad of the slab test (`(; far pad ;)`, on the far distances and on tMax, its value written by
 ;; the caller from aabb.RAY_FAR_PAD) and the clamp of a hit to tMax, the w = 0 rule ($atInfinity),
@@ -23,9 +23,8 @@
 ;;   384 ..     constant splats: +Infinity 384, sign mask 400 (normals), far pad 416,
 ;;              ray splats ox 448 oy 464 oz 480 ix 496 iy 512 iz 528 tMax 544 tMax·pad 560
 ;;   cullBoxes uses 0..927 its own way (see there)
-;;   960 .. 991 the outward rounding's constants AFFINE_SUM_ERROR, FLOAT32_WIDEN, FLOAT32_TINY,
-;;              FLOAT32_MAX as doubles (geometry/boxbound.ts's, written by the caller once, at
-;;              instantiation)
+;;   960 .. 983 the box rounding's constants AFFINE_SUM_ERROR, F32_STEP, FLOAT32_TINY as doubles
+;;              (geometry/boxbound.ts's, written by the caller once, at instantiation)
 ;; V8 rematerializes loop-invariant splats and constants inside loops, so most loops read them
 ;; from memory; transformBoxes, whose loop needs more of them, keeps them in locals (read from
 ;; memory in the loop, they were all loaded at its top and spilled each iteration). Pointers are
@@ -35,6 +34,9 @@
   ;; the JS cold path for one box with an infinite or NaN side (geometry/boxbound.boundUnbounded):
   ;; (input byte offset, output byte offset)
   (import "env" "unbounded" (func $unbounded (param i32 i32)))
+  ;; the JS cold path for one box with an undecided bound (geometry/boxbound.boundAffineTight):
+  ;; (input byte offset, output byte offset)
+  (import "env" "tight" (func $tight (param i32 i32)))
 
   ;; 16 splats of the 16 doubles at 0..127
   (func $splat16
@@ -300,8 +302,8 @@
     (local $x0 v128) (local $y0 v128) (local $z0 v128) (local $x1 v128) (local $y1 v128) (local $z1 v128)
     (local $a v128) (local $b v128) (local $empty v128) (local $wild v128)
     (local $nx v128) (local $ny v128) (local $nz v128) (local $fx v128) (local $fy v128) (local $fz v128)
-    (local $m0 v128) (local $m1 v128) (local $m2 v128) (local $m4 v128) (local $m5 v128) (local $m6 v128) (local $m8 v128) (local $m9 v128) (local $m10 v128) (local $m12 v128) (local $m13 v128) (local $m14 v128) (local $inf v128) (local $abs0 v128) (local $abs1 v128) (local $abs2 v128) (local $abs4 v128) (local $abs5 v128) (local $abs6 v128) (local $abs8 v128) (local $abs9 v128) (local $abs10 v128) (local $abs12 v128) (local $abs13 v128) (local $abs14 v128) (local $sumError v128) (local $widen v128) (local $tiny v128) (local $max v128) (local $negMax v128)
-    (local $sx v128) (local $sy v128) (local $sz v128) (local $e v128)
+    (local $m0 v128) (local $m1 v128) (local $m2 v128) (local $m4 v128) (local $m5 v128) (local $m6 v128) (local $m8 v128) (local $m9 v128) (local $m10 v128) (local $m12 v128) (local $m13 v128) (local $m14 v128) (local $inf v128) (local $abs0 v128) (local $abs1 v128) (local $abs2 v128) (local $abs4 v128) (local $abs5 v128) (local $abs6 v128) (local $abs8 v128) (local $abs9 v128) (local $abs10 v128) (local $abs12 v128) (local $abs13 v128) (local $abs14 v128) (local $sumError v128) (local $step v128) (local $tiny v128)
+    (local $sx v128) (local $sy v128) (local $sz v128) (local $e v128) (local $g v128) (local $d v128) (local $cold v128)
     (if (i32.eqz (i32.and
           (i32.and (f64.eq (f64.load offset=24 (i32.const 0)) (f64.const 0))
                    (f64.eq (f64.load offset=56 (i32.const 0)) (f64.const 0)))
@@ -310,8 +312,8 @@
       (then (return (i32.const -1))))
     (call $splat16)
     ;; loop invariants in locals (loads from memory inside the loop were scheduled at its top and
-    ;; spilled each iteration): the matrix splats, the outward rounding's weights |m_k| and its
-    ;; constants (boxbound.ts's, written by the caller at doubles 120..123)
+    ;; spilled each iteration): the matrix splats, the rounding's error weights |m_k| and its
+    ;; constants (boxbound.ts's, written by the caller at doubles 120..122)
     (local.set $m0 (v128.load offset=128 (i32.const 0)))
     (local.set $m1 (v128.load offset=144 (i32.const 0)))
     (local.set $m2 (v128.load offset=160 (i32.const 0)))
@@ -338,10 +340,8 @@
     (local.set $abs14 (f64x2.abs (local.get $m14)))
     (local.set $inf (v128.const f64x2 inf inf))
     (local.set $sumError (v128.load64_splat offset=960 (i32.const 0)))
-    (local.set $widen (v128.load64_splat offset=968 (i32.const 0)))
+    (local.set $step (v128.load64_splat offset=968 (i32.const 0)))
     (local.set $tiny (v128.load64_splat offset=976 (i32.const 0)))
-    (local.set $max (v128.load64_splat offset=984 (i32.const 0)))
-    (local.set $negMax (f64x2.neg (local.get $max)))
     (if (i32.eqz (local.get $n)) (then (return (i32.const 0))))
     (loop $B
       (local.set $two (i32.ge_s (local.get $n) (i32.const 2)))
@@ -411,13 +411,16 @@
       (local.set $b (f64x2.mul (local.get $m10) (local.get $z1)))
       (local.set $nz (f64x2.add (f64x2.add (local.get $nz) (f64x2.pmin (local.get $b) (local.get $a))) (local.get $m14)))
       (local.set $fz (f64x2.add (f64x2.add (local.get $fz) (f64x2.pmax (local.get $a) (local.get $b))) (local.get $m14)))
-      ;; (; outward rounding ;) keep in sync with batch.transformBoxes's `if (f32)` block (the
-      ;; out here is always float32): per axis e = AFFINE_SUM_ERROR·(|m_i0|·sx + |m_i4|·sy +
-      ;; |m_i8|·sz + |t_i|) + FLOAT32_TINY with s = |min| + |max| per input axis, then
-      ;; min −= e + FLOAT32_WIDEN·|min|, max += e + FLOAT32_WIDEN·|max|
+      ;; (; tightest box ;) keep in sync with batch.transformBoxes's `if (f32)` block (the out here
+      ;; is always float32): per axis the sum's error bound e = AFFINE_SUM_ERROR·(|m_i0|·sx +
+      ;; |m_i4|·sy + |m_i8|·sz + |t_i|) + FLOAT32_TINY with s = |min| + |max| per input axis; per
+      ;; bound v its nearest float32 g (demote, promote), d = v − g; a minimum is g stepped down
+      ;; (fround(g − max(F32_STEP·|g|, FLOAT32_TINY))) when d < −e, else g; a maximum g stepped up
+      ;; when d > e, else g; a lane where some |d| ≤ e is cold (the JS path $tight for that box)
       (local.set $sx (f64x2.add (f64x2.abs (local.get $x0)) (f64x2.abs (local.get $x1))))
       (local.set $sy (f64x2.add (f64x2.abs (local.get $y0)) (f64x2.abs (local.get $y1))))
       (local.set $sz (f64x2.add (f64x2.abs (local.get $z0)) (f64x2.abs (local.get $z1))))
+      (local.set $cold (v128.const i64x2 0 0))
       (local.set $e (f64x2.add (f64x2.mul (local.get $sumError)
         (f64x2.add (f64x2.add (f64x2.add
           (f64x2.mul (local.get $abs0) (local.get $sx))
@@ -425,8 +428,24 @@
           (f64x2.mul (local.get $abs8) (local.get $sz)))
           (local.get $abs12)))
         (local.get $tiny)))
-      (local.set $nx (f64x2.sub (local.get $nx) (f64x2.add (local.get $e) (f64x2.mul (local.get $widen) (f64x2.abs (local.get $nx))))))
-      (local.set $fx (f64x2.add (local.get $fx) (f64x2.add (local.get $e) (f64x2.mul (local.get $widen) (f64x2.abs (local.get $fx))))))
+      (local.set $g (f64x2.promote_low_f32x4 (f32x4.demote_f64x2_zero (local.get $nx))))
+      (local.set $d (f64x2.sub (local.get $nx) (local.get $g)))
+      (local.set $nx (v128.bitselect
+        (f64x2.promote_low_f32x4 (f32x4.demote_f64x2_zero (f64x2.sub (local.get $g)
+          (f64x2.pmax (local.get $tiny) (f64x2.mul (local.get $step) (f64x2.abs (local.get $g)))))))
+        (local.get $g)
+        (f64x2.lt (local.get $d) (f64x2.neg (local.get $e)))))
+      (local.set $cold (v128.or (local.get $cold) (v128.not (v128.or
+        (f64x2.lt (local.get $d) (f64x2.neg (local.get $e))) (f64x2.gt (local.get $d) (local.get $e))))))
+      (local.set $g (f64x2.promote_low_f32x4 (f32x4.demote_f64x2_zero (local.get $fx))))
+      (local.set $d (f64x2.sub (local.get $fx) (local.get $g)))
+      (local.set $fx (v128.bitselect
+        (f64x2.promote_low_f32x4 (f32x4.demote_f64x2_zero (f64x2.add (local.get $g)
+          (f64x2.pmax (local.get $tiny) (f64x2.mul (local.get $step) (f64x2.abs (local.get $g)))))))
+        (local.get $g)
+        (f64x2.gt (local.get $d) (local.get $e))))
+      (local.set $cold (v128.or (local.get $cold) (v128.not (v128.or
+        (f64x2.gt (local.get $d) (local.get $e)) (f64x2.lt (local.get $d) (f64x2.neg (local.get $e)))))))
       (local.set $e (f64x2.add (f64x2.mul (local.get $sumError)
         (f64x2.add (f64x2.add (f64x2.add
           (f64x2.mul (local.get $abs1) (local.get $sx))
@@ -434,8 +453,24 @@
           (f64x2.mul (local.get $abs9) (local.get $sz)))
           (local.get $abs13)))
         (local.get $tiny)))
-      (local.set $ny (f64x2.sub (local.get $ny) (f64x2.add (local.get $e) (f64x2.mul (local.get $widen) (f64x2.abs (local.get $ny))))))
-      (local.set $fy (f64x2.add (local.get $fy) (f64x2.add (local.get $e) (f64x2.mul (local.get $widen) (f64x2.abs (local.get $fy))))))
+      (local.set $g (f64x2.promote_low_f32x4 (f32x4.demote_f64x2_zero (local.get $ny))))
+      (local.set $d (f64x2.sub (local.get $ny) (local.get $g)))
+      (local.set $ny (v128.bitselect
+        (f64x2.promote_low_f32x4 (f32x4.demote_f64x2_zero (f64x2.sub (local.get $g)
+          (f64x2.pmax (local.get $tiny) (f64x2.mul (local.get $step) (f64x2.abs (local.get $g)))))))
+        (local.get $g)
+        (f64x2.lt (local.get $d) (f64x2.neg (local.get $e)))))
+      (local.set $cold (v128.or (local.get $cold) (v128.not (v128.or
+        (f64x2.lt (local.get $d) (f64x2.neg (local.get $e))) (f64x2.gt (local.get $d) (local.get $e))))))
+      (local.set $g (f64x2.promote_low_f32x4 (f32x4.demote_f64x2_zero (local.get $fy))))
+      (local.set $d (f64x2.sub (local.get $fy) (local.get $g)))
+      (local.set $fy (v128.bitselect
+        (f64x2.promote_low_f32x4 (f32x4.demote_f64x2_zero (f64x2.add (local.get $g)
+          (f64x2.pmax (local.get $tiny) (f64x2.mul (local.get $step) (f64x2.abs (local.get $g)))))))
+        (local.get $g)
+        (f64x2.gt (local.get $d) (local.get $e))))
+      (local.set $cold (v128.or (local.get $cold) (v128.not (v128.or
+        (f64x2.gt (local.get $d) (local.get $e)) (f64x2.lt (local.get $d) (f64x2.neg (local.get $e)))))))
       (local.set $e (f64x2.add (f64x2.mul (local.get $sumError)
         (f64x2.add (f64x2.add (f64x2.add
           (f64x2.mul (local.get $abs2) (local.get $sx))
@@ -443,20 +478,37 @@
           (f64x2.mul (local.get $abs10) (local.get $sz)))
           (local.get $abs14)))
         (local.get $tiny)))
-      (local.set $nz (f64x2.sub (local.get $nz) (f64x2.add (local.get $e) (f64x2.mul (local.get $widen) (f64x2.abs (local.get $nz))))))
-      (local.set $fz (f64x2.add (local.get $fz) (f64x2.add (local.get $e) (f64x2.mul (local.get $widen) (f64x2.abs (local.get $fz))))))
-      ;; (; beyond float32 ;) a minimum above FLOAT32_MAX is FLOAT32_MAX, a maximum below −FLOAT32_MAX
-      ;; is −FLOAT32_MAX (NaN kept): `n > MAX ? MAX : n` is pmin(n, MAX), `f < −MAX ? −MAX : f` pmax(f, −MAX)
-      (local.set $nx (f64x2.pmin (local.get $nx) (local.get $max)))
-      (local.set $ny (f64x2.pmin (local.get $ny) (local.get $max)))
-      (local.set $nz (f64x2.pmin (local.get $nz) (local.get $max)))
-      (local.set $fx (f64x2.pmax (local.get $fx) (local.get $negMax)))
-      (local.set $fy (f64x2.pmax (local.get $fy) (local.get $negMax)))
-      (local.set $fz (f64x2.pmax (local.get $fz) (local.get $negMax)))
-      (if (v128.any_true (v128.or (local.get $empty) (local.get $wild)))
+      (local.set $g (f64x2.promote_low_f32x4 (f32x4.demote_f64x2_zero (local.get $nz))))
+      (local.set $d (f64x2.sub (local.get $nz) (local.get $g)))
+      (local.set $nz (v128.bitselect
+        (f64x2.promote_low_f32x4 (f32x4.demote_f64x2_zero (f64x2.sub (local.get $g)
+          (f64x2.pmax (local.get $tiny) (f64x2.mul (local.get $step) (f64x2.abs (local.get $g)))))))
+        (local.get $g)
+        (f64x2.lt (local.get $d) (f64x2.neg (local.get $e)))))
+      (local.set $cold (v128.or (local.get $cold) (v128.not (v128.or
+        (f64x2.lt (local.get $d) (f64x2.neg (local.get $e))) (f64x2.gt (local.get $d) (local.get $e))))))
+      (local.set $g (f64x2.promote_low_f32x4 (f32x4.demote_f64x2_zero (local.get $fz))))
+      (local.set $d (f64x2.sub (local.get $fz) (local.get $g)))
+      (local.set $fz (v128.bitselect
+        (f64x2.promote_low_f32x4 (f32x4.demote_f64x2_zero (f64x2.add (local.get $g)
+          (f64x2.pmax (local.get $tiny) (f64x2.mul (local.get $step) (f64x2.abs (local.get $g)))))))
+        (local.get $g)
+        (f64x2.gt (local.get $d) (local.get $e))))
+      (local.set $cold (v128.or (local.get $cold) (v128.not (v128.or
+        (f64x2.gt (local.get $d) (local.get $e)) (f64x2.lt (local.get $d) (f64x2.neg (local.get $e)))))))
+      ;; (; beyond float32 ;) a bound at ±Infinity (rounded there unchecked, or NaN from a step off
+      ;; it) is cold too: !(fx − nx + (fy − ny) + (fz − nz) < Infinity)
+      (local.set $cold (v128.or (local.get $cold) (v128.not (f64x2.lt
+        (f64x2.add (f64x2.add
+          (f64x2.sub (local.get $fx) (local.get $nx))
+          (f64x2.sub (local.get $fy) (local.get $ny)))
+          (f64x2.sub (local.get $fz) (local.get $nz)))
+        (local.get $inf)))))
+      (if (v128.any_true (v128.or (v128.or (local.get $empty) (local.get $wild)) (local.get $cold)))
         (then
           ;; cold: the empty box (+Infinity min, -Infinity max), then per lane the JS path for
-          ;; an unbounded box (empty wins, as in batch), else the stores
+          ;; an unbounded box (empty wins, as in batch), then the JS path of an undecided bound
+          ;; (after both, as in batch), else the stores
           (local.set $nx (v128.bitselect (local.get $inf) (local.get $nx) (local.get $empty)))
           (local.set $ny (v128.bitselect (local.get $inf) (local.get $ny) (local.get $empty)))
           (local.set $nz (v128.bitselect (local.get $inf) (local.get $nz) (local.get $empty)))
@@ -464,14 +516,21 @@
           (local.set $fy (v128.bitselect (f64x2.neg (local.get $inf)) (local.get $fy) (local.get $empty)))
           (local.set $fz (v128.bitselect (f64x2.neg (local.get $inf)) (local.get $fz) (local.get $empty)))
           (local.set $wild (v128.andnot (local.get $wild) (local.get $empty)))
+          (local.set $cold (v128.andnot (v128.andnot (local.get $cold) (local.get $empty)) (local.get $wild)))
           (if (i32.wrap_i64 (i64x2.extract_lane 0 (local.get $wild)))
             (then (call $unbounded (local.get $pa) (local.get $oa)))
-            (else (call $storeBox0 (local.get $oa) (local.get $nx) (local.get $ny) (local.get $nz) (local.get $fx) (local.get $fy) (local.get $fz))))
+            (else
+              (if (i32.wrap_i64 (i64x2.extract_lane 0 (local.get $cold)))
+                (then (call $tight (local.get $pa) (local.get $oa)))
+                (else (call $storeBox0 (local.get $oa) (local.get $nx) (local.get $ny) (local.get $nz) (local.get $fx) (local.get $fy) (local.get $fz))))))
           (if (local.get $two)
             (then
               (if (i32.wrap_i64 (i64x2.extract_lane 1 (local.get $wild)))
                 (then (call $unbounded (local.get $pb) (local.get $ob)))
-                (else (call $storeBox1 (local.get $ob) (local.get $nx) (local.get $ny) (local.get $nz) (local.get $fx) (local.get $fy) (local.get $fz)))))))
+                (else
+                  (if (i32.wrap_i64 (i64x2.extract_lane 1 (local.get $cold)))
+                    (then (call $tight (local.get $pb) (local.get $ob)))
+                    (else (call $storeBox1 (local.get $ob) (local.get $nx) (local.get $ny) (local.get $nz) (local.get $fx) (local.get $fy) (local.get $fz)))))))))
         (else
           (if (local.get $two)
             (then

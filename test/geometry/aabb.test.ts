@@ -83,13 +83,20 @@ describe('AABB class', () => {
 });
 
 describe('aabb.transform', () => {
-  it("gives the chapter's example, [1,1,1]..[2,2,2], exactly in doubles and one float32 step outward in float32", () => {
+  it("gives the chapter's example, [1,1,1]..[2,2,2], exactly in doubles and in float32 (an exact bound is not padded)", () => {
     const out64 = aabb.transform(box64(), { min: [0, 0, 0], max: [1, 1, 1] }, translation(1, 1, 1));
     expect(arr(out64.min)).toEqual([1, 1, 1]);
     expect(arr(out64.max)).toEqual([2, 2, 2]);
     const out = aabb.transform(new AABB(), { min: [0, 0, 0], max: [1, 1, 1] }, translation(1, 1, 1));
-    expect(arr(out.min)).toEqual([below(1), below(1), below(1)]);
-    expect(arr(out.max)).toEqual([above(2), above(2), above(2)]);
+    expect(arr(out.min)).toEqual([1, 1, 1]);
+    expect(arr(out.max)).toEqual([2, 2, 2]);
+    // a translation of 0.1 (float32): 1 + 0.1 is not a float32, each bound is its float32 neighbour outside
+    const t = translation(Math.fround(0.1), 0, 0);
+    const o = aabb.transform(new AABB(), { min: [1, 0, 0], max: [1, 0, 0] }, t);
+    const e = 1 + Math.fround(0.1), g = Math.fround(e); // e exact in double
+    expect(g).not.toBe(e);
+    expect(o.min[0]).toBe(g < e ? g : below(g));
+    expect(o.max[0]).toBe(g > e ? g : above(g));
   });
 
   it('into a Float64Array equals the float64 eight-corner box bit for bit (affine, mirrors included)', () => {

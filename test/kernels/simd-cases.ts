@@ -31,8 +31,8 @@ export function matrices(rng: Rng): [string, Matrix][] {
   out.push(['affine with −0 entries', [-0, 0, -0, -0, 0, 1, 0, -0, 0, 0, 1, 0, -0, 5, 0, 1]]);
   out.push(['huge (overflows)', Float32Array.of(3e38, 1, 0, 0, 0, 3e38, 0, 0, 1, 0, -3e38, 0, 3e38, 0, -3e38, 1)]);
   out.push(['number[] affine', Array.from(randomAffine(rng, false), (v) => v * 1.0000001)]);
-  // integer entries: integer boxes have exactly representable double bounds (the outward rounding
-  // still moves them one float32 step out), other boxes inexact ones
+  // integer entries: integer boxes have exactly representable double bounds (stored as they are,
+  // through the exact cold path), other boxes inexact ones
   out.push(['integer affine (exact bounds)', Float32Array.of(2, 0, -1, 0, 1, -3, 0, 0, 0, 1, 4, 0, 5, -7, 0, 1)]);
   // pushes boxes near ±3e38 past the float32 range: bounds beyond it must stay on their side
   out.push(['scale 2, a mirror (bounds beyond float32)', Float32Array.of(2, 0, 0, 0, 0, -2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 1)]);
@@ -63,7 +63,7 @@ export function pointsLike(rng: Rng, n: number, unit: boolean): Float32Array {
 
 /**
  * `n` boxes: mostly ordinary, with empty, inverted, point, unbounded, NaN, huge and origin-plane
- * boxes, and for the outward rounding: integer boxes (exact double bounds), boxes whose bounds
+ * boxes, and for the box rounding: integer boxes (exact double bounds), boxes whose bounds
  * reach past the float32 range under a scale of 2, subnormal boxes and boxes at ±FLOAT32_MAX.
  */
 export function adversarialBoxes(rng: Rng, n: number): Float32Array {

@@ -4,7 +4,7 @@ import * as batch from '../../src/kernels/batch.js';
 import * as simd from '../../src/kernels/simd.js';
 import { simdSwitch } from '../../src/kernels/simd-switch.js';
 import { MODULE, generatedModule } from '../../scripts/wasm.js';
-import { randomAffine } from '../oracle/box.js';
+import { randomAffine, tightBoxCases } from '../oracle/box.js';
 import { grazingCases } from '../oracle/raybox.js';
 import { Rng } from '../oracle/rng.js';
 import { adversarialBoxes, adversarialRays, agreement, firstDifference, frustums, matrices, pointsLike } from './simd-cases.js';
@@ -106,8 +106,8 @@ describe('simd transforms equal the batch kernels bit for bit', () => {
   });
 });
 
-describe('simd.transformBoxes rounds outward into float32 as batch does', () => {
-  const arena = simd.createArena(1 << 16);
+describe('simd.transformBoxes rounds to the tightest float32 box as batch does', () => {
+  const arena = simd.createArena(1 << 20);
   const MAX = 3.4028234663852886e38;
 
   /** simd's float32 result and batch's double bound (Float64Array out) for the same boxes. */
@@ -121,27 +121,52 @@ describe('simd.transformBoxes rounds outward into float32 as batch does', () => 
     return { got: o, double: batch.transformBoxes(new Float64Array(input.length), input, m) };
   }
 
-  it('exact double bounds (integer box, integer matrix) move one float32 step out; inexact ones contain the double bound', () => {
+  it('exact double bounds (integer box, integer matrix) are stored as they are; inexact ones contain the double bound', () => {
     simdSwitch.minCount = 0;
     const m = Float32Array.of(2, 0, -1, 0, 1, -3, 0, 0, 0, 1, 4, 0, 5, -7, 0, 1);
     const { got, double } = both(Float32Array.of(1, 2, 3, 4, 5, 6, -8, -1, 0, 2, 7, 3), m);
     for (let i = 0; i < got.length; i++) {
-      const lower = i % 6 < 3;
       expect(Number.isInteger(double[i])).toBe(true);
-      // the float32 neighbour of the exact bound on the outer side
-      const step = Math.fround(double[i] + (lower ? -1 : 1) * Math.max(Math.abs(double[i]) * 2 ** -23, 2 ** -149));
-      expect(lower ? got[i] < double[i] : got[i] > double[i], `bound ${i}`).toBe(true);
-      expect(Math.abs(got[i] - double[i]) <= Math.abs(step - double[i]), `bound ${i} one step`).toBe(true);
+      expect(got[i], `bound ${i}`).toBe(double[i]);
     }
     const r = both(adversarialBoxes(new Rng(77), 200), [1.1, 0.3, -0.7, 0, -0.2, 0.9, 0.4, 0, 0.6, -0.5, 1.3, 0, 0.1, 2.5, -3, 1]);
-    let widened = 0;
+    let directed = 0;
     for (let i = 0; i < r.got.length; i++) {
-      if (!Number.isFinite(r.double[i])) continue;
+      if (!Number.isFinite(r.double[i]) || !Number.isFinite(r.got[i])) continue;
       const lower = i % 6 < 3;
       expect(lower ? r.got[i] <= r.double[i] : r.got[i] >= r.double[i], `bound ${i}`).toBe(true);
-      if (r.got[i] !== Math.fround(r.double[i])) widened++;
+      if (r.got[i] !== Math.fround(r.double[i])) directed++;
     }
-    expect(widened).toBeGreaterThan(100); // round-to-nearest would differ from this result
+    expect(directed).toBeGreaterThan(100); // round-to-nearest would differ from this result
+  });
+
+  it('the tightest-box cases (exact maps, magnitudes, subnormals, cancellation, the float32 range) agree bit for bit, each box in lane 0, lane 1 and the tail', () => {
+    simdSwitch.minCount = 0;
+    const cases = tightBoxCases(1703, 2100);
+    // an identity, a signed permutation and the generated maps, over boxes of every regime
+    const ms: ArrayLike<number>[] = [
+      Float32Array.of(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1),
+      Float32Array.of(0, -1, 0, 0, 0, 0, 2, 0, 0.5, 0, 0, 0, 3, -4, 5, 1),
+      ...cases.slice(0, 60).map((c) => c.m),
+    ];
+    const boxes = new Float32Array(6 * cases.length);
+    cases.forEach((c, i) => { boxes.set(c.box.min, 6 * i); boxes.set(c.box.max, 6 * i + 3); });
+    const a = arena.alloc(boxes.length), o = arena.alloc(boxes.length);
+    let calls = 0;
+    for (const m of ms) {
+      for (const start of [0, 6, 12]) {
+        const input = boxes.subarray(start, start === 12 ? 6 * 301 + 12 : boxes.length);
+        const av = a.subarray(0, input.length), ov = o.subarray(0, input.length);
+        av.set(input);
+        const before = simdSwitch.calls;
+        simd.transformBoxes(ov, av, m);
+        calls += simdSwitch.calls - before;
+        expectSame(ov, batch.transformBoxes(new Float32Array(input.length), input, m), `simd vs batch from ${start}`);
+        simd.transformBoxes(av, av, m);
+        expectSame(av, ov, `in place from ${start}`);
+      }
+    }
+    expect(calls).toBe(3 * ms.length);
   });
 
   it('a bound beyond the float32 range stays on its side (FLOAT32_MAX, not Infinity), NaN and empty boxes as batch', () => {
@@ -151,7 +176,7 @@ describe('simd.transformBoxes rounds outward into float32 as batch does', () => 
     // x: [4e38, 6e38] (min beyond +MAX), y mirrored: [-6e38, -4e38] (max below -MAX), z: [-6e38, -4e38]
     expect(Array.from(got.slice(0, 6))).toEqual([MAX, -Infinity, -Infinity, Infinity, -MAX, -MAX]);
     expect(got[9]).toBe(Infinity);
-    expect(got[6]).toBeLessThan(0);
+    expect(got[6]).toBe(0); // 2·0 is exact: no padding
   });
 });
 

@@ -3,7 +3,7 @@
  * w-divide), point transforms, and generators of affine, mirrored and perspective matrices.
  * Written from the formulas, independent of src. Matrices are column-major 4×4.
  */
-import type { Rng } from './rng.js';
+import { Rng } from './rng.js';
 
 export interface Box64 {
   min: number[];
@@ -97,4 +97,103 @@ export function perspective64(fovY: number, aspect: number, near: number, far: n
 export function randomProjective(rng: Rng): Float32Array {
   const p = perspective64(rng.range(0.3, 2), rng.range(0.5, 2), rng.range(0.01, 1), rng.range(50, 500));
   return multiply64(p, randomAffine(rng, rng.next() < 0.3));
+}
+
+/** ±2^e·(1 + f), e uniform in [lo, hi], rounded to float32 (subnormal or ±0 below 2^-149). */
+function f32Across(rng: Rng, lo: number, hi: number): number {
+  const v = Math.fround(Math.pow(2, rng.range(lo, hi)) * (1 + rng.next()));
+  return rng.next() < 0.5 ? -v : v;
+}
+
+/** A float32 box with corners drawn by `draw` (sorted per axis; sometimes a point). */
+function boxFrom(rng: Rng, draw: () => number): { min: Float32Array; max: Float32Array } {
+  const min = new Float32Array(3), max = new Float32Array(3);
+  for (let k = 0; k < 3; k++) {
+    const a = draw(), b = rng.next() < 0.1 ? a : draw();
+    min[k] = a < b ? a : b;
+    max[k] = a < b ? b : a;
+  }
+  return { min, max };
+}
+
+export interface TightCase {
+  regime: string;
+  box: { min: Float32Array; max: Float32Array };
+  m: Float32Array;
+}
+
+/** An affine float32 matrix with linear entries and translation drawn by `draw` (some zeros). */
+function affineFrom(rng: Rng, draw: () => number, zeros = 0.15): Float32Array {
+  const m = new Float32Array(16);
+  for (let c = 0; c < 4; c++) for (let r = 0; r < 3; r++) m[4 * c + r] = rng.next() < zeros ? 0 : draw();
+  m[15] = 1;
+  return m;
+}
+
+/**
+ * Float32 boxes and affine float32 matrices for the tightest-box tests, `n` in all, a seventh
+ * in each regime: rotations·scales of ordinary boxes; magnitudes 2^±60; the whole float32 range
+ * (bounds beyond it, subnormal products); subnormal boxes and translations; cancellation (the
+ * translation the negated float32 nearest the sum of one bound's terms, so that bound is
+ * near 0 from terms up to 2^40 times larger); bounds within a rounding of ±2^k; exact maps (signed axis permutations, powers of 2,
+ * integer translations) of boxes with few significant bits.
+ */
+export function tightBoxCases(seed: number, n: number): TightCase[] {
+  const rng = new Rng(seed);
+  const out: TightCase[] = [];
+  const regimes = ['rotation·scale', 'magnitudes 2^±60', 'whole float32 range', 'subnormal', 'cancellation', 'near ±2^k', 'exact maps'];
+  for (let i = 0; i < n; i++) {
+    const regime = regimes[i % regimes.length];
+    let box: { min: Float32Array; max: Float32Array }, m: Float32Array;
+    if (regime === 'rotation·scale') {
+      m = randomAffine(rng, rng.next() < 0.3);
+      box = boxFrom(rng, () => Math.fround(rng.range(-100, 100)));
+    } else if (regime === 'magnitudes 2^±60') {
+      m = affineFrom(rng, () => f32Across(rng, -60, 60));
+      box = boxFrom(rng, () => f32Across(rng, -60, 60));
+    } else if (regime === 'whole float32 range') {
+      m = affineFrom(rng, () => f32Across(rng, -152, 126.5));
+      box = boxFrom(rng, () => f32Across(rng, -152, 126.5));
+    } else if (regime === 'subnormal') {
+      m = affineFrom(rng, () => (rng.next() < 0.5 ? f32Across(rng, -3, 3) : f32Across(rng, -150, -126)));
+      box = boxFrom(rng, () => Math.fround((rng.int(2001) - 1000) * 2 ** -149));
+    } else if (regime === 'cancellation') {
+      m = affineFrom(rng, () => f32Across(rng, -20, 20), 0.05);
+      box = boxFrom(rng, () => f32Across(rng, -20, 20));
+      for (let r = 0; r < 3; r++) {
+        // the larger (or smaller) term per column, summed in double, negated into the translation
+        let s = 0;
+        const useMax = rng.next() < 0.5;
+        for (let c = 0; c < 3; c++) {
+          const a = m[4 * c + r] * box.min[c], b = m[4 * c + r] * box.max[c];
+          s += useMax ? Math.max(a, b) : Math.min(a, b);
+        }
+        m[12 + r] = -Math.fround(s);
+      }
+    } else if (regime === 'near ±2^k') {
+      // a bound straddling a power of 2 (where the float32 spacing changes): the translation brings
+      // one bound's double sum of terms to within a float32 rounding of ±2^k
+      m = randomAffine(rng, rng.next() < 0.3);
+      box = boxFrom(rng, () => Math.fround(rng.range(-100, 100)));
+      for (let r = 0; r < 3; r++) {
+        let s = 0;
+        const useMax = rng.next() < 0.5;
+        for (let c = 0; c < 3; c++) {
+          const a = m[4 * c + r] * box.min[c], b = m[4 * c + r] * box.max[c];
+          s += useMax ? Math.max(a, b) : Math.min(a, b);
+        }
+        m[12 + r] = Math.fround((rng.next() < 0.5 ? -1 : 1) * 2 ** (rng.int(20) - 5) - s);
+      }
+    } else {
+      // exact maps: a signed permutation scaled by 2^k, integer translation, boxes of integers·2^-4
+      const p = [[0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0]][rng.int(6)];
+      m = new Float32Array(16);
+      for (let c = 0; c < 3; c++) m[4 * c + p[c]] = (rng.next() < 0.5 ? -1 : 1) * 2 ** (rng.int(9) - 4);
+      for (let r = 0; r < 3; r++) m[12 + r] = rng.int(2001) - 1000;
+      m[15] = 1;
+      box = boxFrom(rng, () => (rng.int(20001) - 10000) / 16);
+    }
+    out.push({ regime, box, m });
+  }
+  return out;
 }

@@ -181,3 +181,25 @@ export function unscale2(v: bigint, scale: bigint): number {
   const r = Number(a) * Math.pow(2, -Number(shift) / 2) * Math.pow(2, -Number(shift) / 2);
   return neg ? -r : r;
 }
+
+/**
+ * The sign (−1, 0, 1) of `v − n / 2^(2·scale)` for a double `v` (±Infinity allowed) and the exact
+ * rational `n / 2^(2·scale)` (as {@link checkContainment}'s `exactMin`/`exactMax` with its `scale`).
+ */
+export function compareToScaled(v: number, n: bigint, scale: bigint): number {
+  if (v === Infinity) return 1;
+  if (v === -Infinity) return -1;
+  if (v === 0) return n > 0n ? -1 : n < 0n ? 1 : 0;
+  // v = mant · 2^exp exactly
+  f64[0] = v;
+  const bits = u64[0];
+  const e = Number((bits >> 52n) & 0x7ffn);
+  let mant = bits & ((1n << 52n) - 1n);
+  const exp = e === 0 ? -1074 : e - 1075;
+  if (e !== 0) mant |= 1n << 52n;
+  if (bits >> 63n === 1n) mant = -mant;
+  // compare mant · 2^(exp + 2·scale) with n
+  const sh = BigInt(exp) + 2n * scale;
+  const a = sh >= 0n ? mant << sh : mant, b = sh >= 0n ? n : n << -sh;
+  return a > b ? 1 : a < b ? -1 : 0;
+}

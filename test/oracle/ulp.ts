@@ -52,3 +52,22 @@ export function ulpErrorPerComponent(got: ArrayLike<number>, want: ArrayLike<num
 
 /** Round to float32. */
 export const f32round = Math.fround;
+
+const i32 = new Int32Array(f32.buffer);
+
+/**
+ * The next float32 above the float32 `x` (±0 → 2^-149, −Infinity → −3.4028234663852886e38,
+ * the largest float32 → Infinity; Infinity and NaN unchanged), by its bit pattern.
+ */
+export function nextUpF32(x: number): number {
+  if (Number.isNaN(x) || x === Infinity) return x;
+  if (x === 0) return 1.401298464324817e-45;
+  f32[0] = x;
+  i32[0] += x > 0 ? 1 : -1;
+  return f32[0];
+}
+
+/** The next float32 below the float32 `x` (the mirror of {@link nextUpF32}). */
+export function nextDownF32(x: number): number {
+  return -nextUpF32(-x);
+}
