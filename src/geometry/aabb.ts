@@ -299,7 +299,7 @@ export function transform<T extends MutableAABBLike>(out: T, box: AABBLike, m: R
       fz = g;
       // a bound at ±Infinity (rounded there unchecked, or NaN from a step off it) goes cold too
       if (cold || !(fx - nx + (fy - ny) + (fz - nz) < Infinity)) {
-        boundAffineTight(out.min, 0, out.max, 0, x0, y0, z0, x1, y1, z1, m);
+        boundAffineTight(out.min, 0, out.max, 0, lo, 0, hi, 0, m);
         return out;
       }
     }

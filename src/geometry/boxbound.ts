@@ -213,20 +213,44 @@ export function roundSum4(a: number, b: number, c: number, d: number, up: boolea
 }
 
 /**
- * The cold path of the tightest affine bound (module comment) for a finite box and affine `m`:
- * each bound's four terms summed exactly and rounded outward to float32 when the box and
- * `m[0..2, 4..6, 8..10, 12..14]` are float32 values (their products are then exact); otherwise
- * the padded bound. Writes float32 values (the caller's destination is a `Float32Array`).
+ * `a + b + c + d` (float32 × float32 products and a float32) rounded to float32 upward (`up`) or
+ * downward, as {@link roundSum4}: one TwoSum cascade decides unless the sum lies within its
+ * rounding errors of a float32, or beyond the float32 range.
+ */
+function tightSum(a: number, b: number, c: number, d: number, up: boolean): number {
+  let s = a + b, z = s - a;
+  const e1 = a - (s - z) + (b - z);
+  const s2 = s + c;
+  z = s2 - s;
+  const e2 = s - (s2 - z) + (c - z);
+  s = s2 + d; z = s - s2;
+  const e3 = s2 - (s - z) + (d - z);
+  const e = (e1 < 0 ? -e1 : e1) + (e2 < 0 ? -e2 : e2) + (e3 < 0 ? -e3 : e3);
+  const g = Math.fround(s), r = s - g; // r exact (g within half a float32 spacing of s)
+  if (!(g - g === 0 && (e === 0 || (r < 0 ? -r : r) > 2 * e))) return roundSum4(a, b, c, d, up);
+  if (up ? !(r > 0) : !(r < 0)) return g;
+  const w = F32_STEP * (g < 0 ? -g : g), st = w > FLOAT32_TINY ? w : FLOAT32_TINY;
+  return Math.fround(up ? g + st : g - st);
+}
+
+/**
+ * The cold path of the tightest affine bound (module comment) for a finite box and affine `m`,
+ * the box read from `src[srcLo..srcLo+2]` (minimum) and `src2[srcHi..srcHi+2]` (maximum) before
+ * anything is written (so it may be the destination): each bound's four terms summed exactly and
+ * rounded outward to float32 when the box and `m[0..2, 4..6, 8..10, 12..14]` are float32 values
+ * (their products are then exact); otherwise the padded bound. Writes float32 values.
  */
 export function boundAffineTight(
   lo: NumArray, loAt: number, hi: NumArray, hiAt: number,
-  x0: number, y0: number, z0: number, x1: number, y1: number, z1: number, m: ReadonlyNumArray,
+  src: ReadonlyNumArray, srcLo: number, src2: ReadonlyNumArray, srcHi: number, m: ReadonlyNumArray,
 ): void {
   const fr = Math.fround;
-  let exact = fr(x0) === x0 && fr(y0) === y0 && fr(z0) === z0 && fr(x1) === x1 && fr(y1) === y1 && fr(z1) === z1;
-  for (let k = 0; k < 15 && exact; k++) if ((k & 3) !== 3 && fr(m[k]) !== m[k]) exact = false;
-  for (let r = 0; r < 3; r++) {
-    const kx = m[r], ky = m[4 + r], kz = m[8 + r], t = m[12 + r];
+  const x0 = src[srcLo], y0 = src[srcLo + 1], z0 = src[srcLo + 2], x1 = src2[srcHi], y1 = src2[srcHi + 1], z1 = src2[srcHi + 2];
+  let exact = (src instanceof Float32Array && src2 instanceof Float32Array) ||
+    (fr(x0) === x0 && fr(y0) === y0 && fr(z0) === z0 && fr(x1) === x1 && fr(y1) === y1 && fr(z1) === z1);
+  if (exact && !(m instanceof Float32Array)) for (let k = 0; k < 15 && exact; k++) if ((k & 3) !== 3 && fr(m[k]) !== m[k]) exact = false;
+  for (let i = 0; i < 3; i++) {
+    const kx = m[i], ky = m[4 + i], kz = m[8 + i], t = m[12 + i];
     let a = kx * x0, b = kx * x1;
     const nx = a < b ? a : b, fx = a < b ? b : a;
     a = ky * y0; b = ky * y1;
@@ -234,13 +258,13 @@ export function boundAffineTight(
     a = kz * z0; b = kz * z1;
     const nz = a < b ? a : b, fz = a < b ? b : a;
     if (exact) {
-      lo[loAt + r] = roundSum4(nx, ny, nz, t, false);
-      hi[hiAt + r] = roundSum4(fx, fy, fz, t, true);
+      lo[loAt + i] = tightSum(nx, ny, nz, t, false);
+      hi[hiAt + i] = tightSum(fx, fy, fz, t, true);
     } else {
       const ax = x0 < 0 ? -x0 : x0, bx = x1 < 0 ? -x1 : x1, ay = y0 < 0 ? -y0 : y0, by = y1 < 0 ? -y1 : y1;
       const az = z0 < 0 ? -z0 : z0, bz = z1 < 0 ? -z1 : z1;
       const err = AFFINE_SUM_ERROR * (Math.abs(kx) * (ax + bx) + Math.abs(ky) * (ay + by) + Math.abs(kz) * (az + bz) + Math.abs(t)) + FLOAT32_TINY;
-      storeAxis(lo, loAt + r, hi, hiAt + r, nx + ny + nz + t, fx + fy + fz + t, err, true);
+      storeAxis(lo, loAt + i, hi, hiAt + i, nx + ny + nz + t, fx + fy + fz + t, err, true);
     }
   }
 }

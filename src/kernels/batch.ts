@@ -203,7 +203,7 @@ export function transformBoxes<T extends NumArray>(out: T, boxes: ReadonlyNumArr
       fz = g;
       // a bound at ±Infinity (rounded there unchecked, or NaN from a step off it) goes cold too
       if (cold || !(fx - nx + (fy - ny) + (fz - nz) < Infinity)) {
-        boundAffineTight(out, i, out, i + 3, x0, y0, z0, x1, y1, z1, m);
+        boundAffineTight(out, i, out, i + 3, boxes, i, boxes, i + 3, m);
         continue;
       }
     }

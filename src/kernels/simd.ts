@@ -101,7 +101,7 @@ function instantiate(bytes: number): WebAssembly.Memory {
   // the JS cold path of transformBoxes for one box with a bound the fast rounding leaves undecided, as in batch
   const tight = (from: number, to: number): void => {
     const i = from >> 2, o = to >> 2;
-    boundAffineTight(heap, o, heap, o + 3, heap[i], heap[i + 1], heap[i + 2], heap[i + 3], heap[i + 4], heap[i + 5], state.m as ReadonlyNumArray);
+    boundAffineTight(heap, o, heap, o + 3, heap, i, heap, i + 3, state.m as ReadonlyNumArray);
   };
   state.k = new WebAssembly.Instance(compile(), { env: { memory, unbounded, tight } }).exports as unknown as Exports;
   // transformBoxes's rounding reads boxbound.ts's constants from here (the rule stays there)
