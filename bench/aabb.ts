@@ -2,8 +2,9 @@
  * Axis-aligned boxes: transform by a matrix (centre/extent vs 8 corners vs three's Box3) and the
  * ray–box slab test (raymath with and without its far-distance pad, three's Ray), for one ray per
  * box and for one ray against 64 boxes, beside the cost of only reading each library's inputs.
- * Errors: float32 ulps of the box's magnitude; false-miss rate on grazing rays against an exact
- * rational oracle.
+ * Errors: float32 ulps beyond the tightest conservative box (the smallest float32 box containing
+ * the exact image; a box that does not contain it fails); false-miss rate on grazing rays, both
+ * against exact rational oracles.
  */
 import { do_not_optimize } from 'mitata';
 import * as THREE from 'three';
@@ -11,14 +12,19 @@ import * as ra from '../src/geometry/aabb.js';
 import { Ray as RayClass, inverseDirection } from '../src/geometry/ray.js';
 import { intersectRayBoxes } from '../src/kernels/batch.js';
 import { Rng } from '../test/oracle/rng.js';
-import { ulpF32 } from '../test/oracle/ulp.js';
-import { transformBox8, randomAffine as oracleAffine } from '../test/oracle/box.js';
+import { f32Steps } from '../test/oracle/ulp.js';
+import { tightestBox } from '../test/oracle/boxexact.js';
+import { randomAffine as oracleAffine } from '../test/oracle/box.js';
 import { exactRayBox, grazingCases } from '../test/oracle/raybox.js';
 import { POOL, type SpeedCase } from './harness.js';
 import { Errors, Rate, type Accuracy, type AccuracyOptions } from './stats.js';
 import type { Family } from './family.js';
 
 const BOX = 'box transform';
+/** The box-transform family's metric (a box that misses part of the exact image fails: ∞). */
+const BOX_METRIC = 'float32 ulps beyond the tightest conservative box (exact oracle; a box not containing the image: ∞)';
+/** The same boxes: how often each method's box misses part of the exact image. */
+const BOX_CONTAIN = 'box transform containment';
 const RAYBOX = 'ray–box';
 
 interface Box { min: Float32Array; max: Float32Array }
@@ -261,16 +267,18 @@ const boxMethods: [string, string, string, BoxT][] = [
   }],
 ];
 
-/** Worst corner coordinate error in float32 ulps of the exact box's largest coordinate. */
-export function boxError(got: Box, box: Box, m: Float32Array): number {
-  const want = transformBox8(box, m);
-  let mag = 0;
-  for (let i = 0; i < 3; i++) mag = Math.max(mag, Math.abs(want.min[i]), Math.abs(want.max[i]));
-  const u = ulpF32(mag);
+/**
+ * Float32 values by which the worst face of `got` lies beyond the face of `tight`, the smallest
+ * float32 box containing the exact image (test/oracle/boxexact.ts `tightestBox`): 0 for the tightest
+ * box; Infinity (a failure) when some face lies inside it, so the box misses part of the image, or is NaN.
+ */
+export function boxUlpsBeyondTightest(got: Box, tight: { min: number[]; max: number[] }): number {
   let worst = 0;
   for (let i = 0; i < 3; i++) {
-    if (Number.isNaN(got.min[i]) || Number.isNaN(got.max[i])) return NaN;
-    worst = Math.max(worst, Math.abs(got.min[i] - Math.fround(want.min[i])) / u, Math.abs(got.max[i] - Math.fround(want.max[i])) / u);
+    if (Number.isNaN(got.min[i]) || Number.isNaN(got.max[i])) return Infinity;
+    const below = f32Steps(got.min[i], tight.min[i]), above = f32Steps(tight.max[i], got.max[i]);
+    if (below < 0 || above < 0) return Infinity;
+    worst = Math.max(worst, below, above);
   }
   return worst;
 }
@@ -303,11 +311,19 @@ function accuracy(opts: AccuracyOptions): Accuracy[] {
       return [{ min: Float32Array.of(c[0] - e[0], c[1] - e[1], c[2] - e[2]), max: Float32Array.of(c[0] + e[0], c[1] + e[1], c[2] + e[2]) }, P];
     })],
   ];
-  for (const [regime, inputs] of sets) {
+  for (const [regime, all] of sets) {
+    // the exact oracle is BigInt arithmetic: a quarter of the inputs (at least 250) per regime
+    const inputs = all.slice(0, Math.max(250, Math.floor(n / 4)));
+    const tight = inputs.map(([b, m]) => tightestBox(b, m));
     for (const [method, lib, , f] of boxMethods) {
-      const e = new Errors();
-      for (const [b, m] of inputs) e.add(boxError(f(b, m), b, m));
-      rows.push(e.summary(BOX, method, lib, regime, 'float32 ulps of the box magnitude'));
+      const e = new Errors(), missing = new Rate();
+      inputs.forEach(([b, m], k) => {
+        const u = boxUlpsBeyondTightest(f(b, m), tight[k]);
+        e.add(u);
+        missing.add(u !== Infinity);
+      });
+      rows.push(e.summary(BOX, method, lib, regime, BOX_METRIC));
+      rows.push(missing.summary(BOX_CONTAIN, method, lib, regime, 'rate of boxes not containing the exact image (exact oracle)'));
     }
   }
   // ray–box: exact oracle on the stored values; the error is the rate of false misses

@@ -204,10 +204,12 @@ export function surfaceArea(box: AABBLike): number {
 
 /**
  * A box containing the image of `box` under the 4×4 matrix `m` (column-major, translation in
- * `m[12..14]`), written to `out` (may alias `box`): the smallest such box computed in double,
- * rounded outward when stored to float32, so it contains the exact image (DESIGN.md,
- * "conservative results"; the argument is in boxbound.ts). A `Float64Array` or plain-array `out`
- * keeps the double bound.
+ * `m[12..14]`), written to `out` (may alias `box`). Affine `m`, float32 `out`: the smallest
+ * float32 box that contains the exact image (each bound rounded outward from its exact value), when
+ * the box and `m` hold float32 values, so an exact map (identity, axis permutation, power-of-2
+ * scale, integer translation) returns the box unchanged; other inputs and projective `m`: the
+ * double bound rounded outward by its error bound (the argument is in boxbound.ts). A
+ * `Float64Array` or plain-array `out` keeps the double bound.
  *
  * - Affine `m` (last row exactly `0 0 0 1`): Arvo's method, per output axis the sum of the
  *   smaller and of the larger of `m_ij·min_j`, `m_ij·max_j`; the same bound as the centre/extent

@@ -114,8 +114,9 @@ export function transformNormals<T extends NumArray>(out: T, normals: ReadonlyNu
 
 /**
  * Boxes (6 floats each: `minx miny minz maxx maxy maxz`) mapped by `m`, each written as the
- * bound of its image, exactly as `aabb.transform` (bit for bit, the outward rounding of a
- * `Float32Array` `out` included; a `Float64Array` or plain-array `out` keeps the double bound):
+ * bound of its image, exactly as `aabb.transform` (bit for bit: into a `Float32Array`, for an
+ * affine `m` and float32 values, the tightest float32 box that contains the exact image, else the
+ * outward-rounded double bound; a `Float64Array` or plain-array `out` keeps the double bound):
  * Arvo's min/max form for an affine `m` (chosen once per call), eight corners with the w-divide for
  * a projective one (the infinite box when the box reaches `w = 0`). Empty boxes stay empty; boxes
  * with an infinite side follow `aabb.transform`'s rule. Returns `out`.

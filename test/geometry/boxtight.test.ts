@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import * as aabb from '../../src/geometry/aabb.js';
 import * as batch from '../../src/kernels/batch.js';
-import { checkContainment, compareToScaled } from '../oracle/boxexact.js';
-import { tightBoxCases } from '../oracle/box.js';
+import { checkContainment, compareToScaled, tightestBox } from '../oracle/boxexact.js';
+import { randomProjective, tightBoxCases } from '../oracle/box.js';
 import { nextDownF32, nextUpF32 } from '../oracle/ulp.js';
 import { Rng } from '../oracle/rng.js';
 import { report } from '../oracle/report.js';
@@ -113,6 +113,41 @@ describe('aabb.transform into float32 is the tightest conservative box (exact ra
       aabb.transform(twice, out, c.m);
       expect(notTightest(twice, out, c.m)).toEqual([]);
     }
+  });
+});
+
+describe("the benchmark's oracle tightestBox (exact corners, one directed rounding each)", () => {
+  it('equals aabb.transform on affine float32 cases (two independent checks of the same box)', () => {
+    const out = { min: new Float32Array(3), max: new Float32Array(3) };
+    let differ = 0;
+    for (const { box, m } of tightBoxCases(1704, 1400)) {
+      aabb.transform(out, box, m);
+      const t = tightestBox(box, m);
+      for (let k = 0; k < 3; k++) if (out.min[k] !== t.min[k] || out.max[k] !== t.max[k]) differ++;
+    }
+    expect(differ).toBe(0);
+  });
+
+  it('on projective cases contains the exact image, and each face moved inward by one float32 does not', () => {
+    const rng = new Rng(1705);
+    let bounded = 0, bad = 0;
+    for (let i = 0; i < 300; i++) {
+      const m = randomProjective(rng);
+      const c = [rng.range(-3, 3), rng.range(-3, 3), rng.range(-3, 3)];
+      const box = f32Box(c.map((v) => v - rng.range(0.01, 2)), c.map((v) => v + rng.range(0.01, 2)));
+      const t = tightestBox(box, m);
+      if (t.min[0] === -Infinity) continue;
+      bounded++;
+      if (checkContainment(t, box, m).failures.length > 0) bad++;
+      for (let k = 0; k < 6; k++) {
+        const inner = { min: [...t.min], max: [...t.max] };
+        if (k < 3) inner.min[k] = nextUpF32(inner.min[k]);
+        else inner.max[k - 3] = nextDownF32(inner.max[k - 3]);
+        if (!checkContainment(inner, box, m).failures.includes(k)) bad++;
+      }
+    }
+    expect(bounded).toBeGreaterThan(50);
+    expect(bad).toBe(0);
   });
 });
 

@@ -203,3 +203,85 @@ export function compareToScaled(v: number, n: bigint, scale: bigint): number {
   const a = sh >= 0n ? mant << sh : mant, b = sh >= 0n ? n : n << -sh;
   return a > b ? 1 : a < b ? -1 : 0;
 }
+
+/** `mant · 2^exp = v` for a finite non-zero double. */
+function split(v: number): [bigint, bigint] {
+  f64[0] = v;
+  const bits = u64[0];
+  const e = Number((bits >> 52n) & 0x7ffn);
+  let mant = bits & ((1n << 52n) - 1n);
+  if (e !== 0) mant |= 1n << 52n;
+  if (bits >> 63n === 1n) mant = -mant;
+  return [mant, BigInt(e === 0 ? -1074 : e - 1075)];
+}
+
+/** The sign (−1, 0, 1) of `v − X/W` for a double `v` (±Infinity allowed) and integers X, W ≠ 0. */
+function compareToRatio(v: number, X: bigint, W: bigint): number {
+  if (W < 0n) { X = -X; W = -W; }
+  if (v === Infinity) return 1;
+  if (v === -Infinity) return -1;
+  if (v === 0) return X > 0n ? -1 : X < 0n ? 1 : 0;
+  const [mant, exp] = split(v);
+  // v·W vs X: mant·W·2^exp vs X
+  const a = exp >= 0n ? (mant * W) << exp : mant * W, b = exp >= 0n ? X : X << -exp;
+  return a > b ? 1 : a < b ? -1 : 0;
+}
+
+const bitLength = (x: bigint): number => (x < 0n ? -x : x).toString(2).length;
+
+/** The largest float32 ≤ X/W (`up` false) or the smallest ≥ it (±Infinity beyond the range). */
+function directedF32(X: bigint, W: bigint, up: boolean): number {
+  if (W < 0n) { X = -X; W = -W; }
+  let v = 0;
+  if (X !== 0n) {
+    // a double near X/W from a 64-bit quotient
+    const k = 64 - (bitLength(X) - bitLength(W));
+    const q = k >= 0 ? (X << BigInt(k)) / W : X / (W << BigInt(-k));
+    v = Math.fround(Number(q) * 2 ** Math.trunc(-k / 2) * 2 ** (-k - Math.trunc(-k / 2)));
+  }
+  if (up) {
+    while (compareToRatio(v, X, W) < 0) v = nextUp32(v);
+    while (v !== -Infinity && compareToRatio(nextDown32(v), X, W) >= 0) v = nextDown32(v);
+  } else {
+    while (compareToRatio(v, X, W) > 0) v = nextDown32(v);
+    while (v !== Infinity && compareToRatio(nextUp32(v), X, W) <= 0) v = nextUp32(v);
+  }
+  return v;
+}
+
+const f32b = new Float32Array(1), i32b = new Int32Array(f32b.buffer);
+function nextUp32(x: number): number {
+  if (x === Infinity) return x;
+  if (x === 0) return 1.401298464324817e-45;
+  f32b[0] = x;
+  i32b[0] += x > 0 ? 1 : -1;
+  return f32b[0];
+}
+const nextDown32 = (x: number): number => -nextUp32(-x);
+
+/**
+ * The smallest float32 box containing the exact image of `box` under `m` (box and `m` finite): the
+ * eight corners mapped exactly, each divided exactly by its w and rounded outward to float32 (the
+ * minimum down, the maximum up); the infinite box when the corners' w do not share a strict sign.
+ */
+export function tightestBox(box: BoxIn, m: ArrayLike<number>): { min: number[]; max: number[] } {
+  useScaleFor(m, box.min, box.max);
+  const M = Array.from({ length: 16 }, (_, i) => scaled(m[i]));
+  const lo = [0, 1, 2].map((k) => scaled(box.min[k])), hi = [0, 1, 2].map((k) => scaled(box.max[k]));
+  const cs: bigint[][] = [];
+  for (let i = 0; i < 8; i++) cs.push(corner(m, i & 1 ? hi[0] : lo[0], i & 2 ? hi[1] : lo[1], i & 4 ? hi[2] : lo[2], M));
+  if (!(cs.every((c) => c[3] > 0n) || cs.every((c) => c[3] < 0n))) return { min: [-Infinity, -Infinity, -Infinity], max: [Infinity, Infinity, Infinity] };
+  const min: number[] = [], max: number[] = [];
+  for (let k = 0; k < 3; k++) {
+    // the extreme corner exactly (cross-multiplied), then one directed rounding
+    let a = cs[0], b = cs[0];
+    // (every w has the sign of the others: X/W < X'/W' ⟺ X·W' < X'·W when W·W' > 0)
+    for (const c of cs) {
+      if (c[k] * a[3] < a[k] * c[3]) a = c;
+      if (c[k] * b[3] > b[k] * c[3]) b = c;
+    }
+    min.push(directedF32(a[k], a[3], false));
+    max.push(directedF32(b[k], b[3], true));
+  }
+  return { min, max };
+}

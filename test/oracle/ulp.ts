@@ -71,3 +71,13 @@ export function nextUpF32(x: number): number {
 export function nextDownF32(x: number): number {
   return -nextUpF32(-x);
 }
+
+/** Float32 values from float32 `a` up to float32 `b` (negative when `b < a`; ±0 are one value; ±Infinity one past the largest). */
+export function f32Steps(a: number, b: number): number {
+  const ord = (x: number): number => {
+    f32[0] = x;
+    const i = i32[0];
+    return i < 0 ? -(i & 0x7fffffff) : i;
+  };
+  return ord(b) - ord(a);
+}
