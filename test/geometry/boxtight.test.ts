@@ -1,6 +1,5 @@
 import { describe, expect, it } from 'vitest';
 import * as aabb from '../../src/geometry/aabb.js';
-import * as batch from '../../src/kernels/batch.js';
 import { checkContainment, compareToScaled, tightestBox } from '../oracle/boxexact.js';
 import { randomProjective, tightBoxCases } from '../oracle/box.js';
 import { nextDownF32, nextUpF32 } from '../oracle/ulp.js';
@@ -29,9 +28,9 @@ const identity = Float32Array.of(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1)
 const f32Box = (lo: ArrayLike<number>, hi: ArrayLike<number>) => ({ min: Float32Array.from(lo), max: Float32Array.from(hi) });
 
 describe('aabb.transform into float32 is the tightest conservative box (exact rational oracle)', { timeout: 120_000 }, () => {
-  const all = tightBoxCases(1701, 14000);
+  const all = tightBoxCases(1701, 18000);
 
-  it('every face contains the exact image and no face can move inward by one float32, over 1.4·10^4 boxes in seven regimes', () => {
+  it('every face contains the exact image and no face can move inward by one float32, over 1.8·10^4 boxes in nine regimes', () => {
     const out = { min: new Float32Array(3), max: new Float32Array(3) };
     const failing = new Map<string, number>();
     let faces = 0;
@@ -43,7 +42,7 @@ describe('aabb.transform into float32 is the tightest conservative box (exact ra
     }
     expect(Object.fromEntries(failing)).toEqual({});
     expect(faces).toBe(0);
-    report({ module: 'aabb', fn: 'transform', inputs: '1.4·10^4 float32 boxes × affine float32 matrices (seven regimes, adversarial included)', metric: 'faces not the tightest float32 bound of the exact image (exact rational oracle)', worst: faces, samples: 6 * all.length, bound: 0 });
+    report({ module: 'aabb', fn: 'transform', inputs: '1.8·10^4 float32 boxes × affine float32 matrices (nine regimes, adversarial included)', metric: 'faces not the tightest float32 bound of the exact image (exact rational oracle)', worst: faces, samples: 6 * all.length, bound: 0 });
   });
 
   it('the regimes reach the cold paths: bounds beyond the float32 range, subnormal bounds, cancelled sums', () => {
@@ -120,7 +119,7 @@ describe("the benchmark's oracle tightestBox (exact corners, one directed roundi
   it('equals aabb.transform on affine float32 cases (two independent checks of the same box)', () => {
     const out = { min: new Float32Array(3), max: new Float32Array(3) };
     let differ = 0;
-    for (const { box, m } of tightBoxCases(1704, 1400)) {
+    for (const { box, m } of tightBoxCases(1704, 1800)) {
       aabb.transform(out, box, m);
       const t = tightestBox(box, m);
       for (let k = 0; k < 3; k++) if (out.min[k] !== t.min[k] || out.max[k] !== t.max[k]) differ++;
@@ -166,23 +165,5 @@ describe('float32 storage elsewhere keeps the conservative bound', () => {
       if (checkContainment(out, box, m).failures.length > 0) failures++;
     }
     expect(failures).toBe(0);
-  });
-});
-
-describe('batch.transformBoxes equals aabb.transform bit for bit on the tightest-box cases', () => {
-  it('per box, float32 out, every regime (the copies in aabb.ts and batch.ts agree)', () => {
-    const all = tightBoxCases(1702, 3000);
-    const one = new Float32Array(6), out = new Float32Array(6), want = { min: new Float32Array(3), max: new Float32Array(3) };
-    let differ = 0;
-    for (const { box, m } of all) {
-      one.set(box.min, 0); one.set(box.max, 3);
-      batch.transformBoxes(out, one, m);
-      aabb.transform(want, box, m);
-      for (let k = 0; k < 3; k++) {
-        if (!Object.is(out[k], want.min[k])) differ++;
-        if (!Object.is(out[3 + k], want.max[k])) differ++;
-      }
-    }
-    expect(differ).toBe(0);
   });
 });

@@ -3,7 +3,7 @@ import * as batch from '../../src/kernels/batch.js';
 import * as vec3 from '../../src/core/vec3.js';
 import * as aabb from '../../src/geometry/aabb.js';
 import { AABB } from '../../src/geometry/aabb.js';
-import { randomAffine, randomProjective, perspective64 } from '../oracle/box.js';
+import { randomAffine, randomProjective, perspective64, tightBoxCases } from '../oracle/box.js';
 import { grazingCases, randomBox } from '../oracle/raybox.js';
 import { Rng } from '../oracle/rng.js';
 import { Frustum, intersectsAABB } from '../../src/geometry/frustum.js';
@@ -136,7 +136,38 @@ describe('batch.transformBoxes equals aabb.transform exactly', () => {
     batch.transformBoxes(boxes, boxes, m);
     expect(arr(boxes)).toEqual(arr(want));
   });
+
+  it('on the tightest-box cases (exact maps, magnitudes 2^±60 to the whole float32 range, subnormals, cancellation, near ±2^k, within 2^-50 of a float32, absorbed then cancelled), fast and cold paths, in place too', () => {
+    const all = tightBoxCases(1702, 4500);
+    const packed = new Float32Array(6 * all.length);
+    all.forEach(({ box }, i) => { packed.set(box.min, 6 * i); packed.set(box.max, 6 * i + 3); });
+    const want = { min: new Float32Array(3), max: new Float32Array(3) };
+    let differ = 0;
+    // each case's own matrix on its box, and a few matrices over all the boxes
+    const one = new Float32Array(6), out = new Float32Array(6);
+    for (const { box, m } of all) {
+      one.set(box.min, 0); one.set(box.max, 3);
+      batch.transformBoxes(out, one, m);
+      aabb.transform(want, box, m);
+      for (let k = 0; k < 3; k++) if (!Object.is(out[k], want.min[k]) || !Object.is(out[3 + k], want.max[k])) differ++;
+    }
+    for (const { m } of all.slice(0, 14)) {
+      const o = batch.transformBoxes(new Float32Array(packed.length), packed, m), inPlace = packed.slice();
+      batch.transformBoxes(inPlace, inPlace, m);
+      all.forEach(({ box }, i) => {
+        aabb.transform(want, box, m);
+        for (let k = 0; k < 3; k++) if (!Object.is(o[6 * i + k], want.min[k]) || !Object.is(o[6 * i + 3 + k], want.max[k])) differ++;
+      });
+      if (firstDiff(o, inPlace) >= 0) differ++;
+    }
+    expect(differ).toBe(0);
+  });
 });
+
+function firstDiff(a: ArrayLike<number>, b: ArrayLike<number>): number {
+  for (let i = 0; i < a.length; i++) if (!Object.is(a[i], b[i])) return i;
+  return -1;
+}
 
 describe('batch.intersectRayBoxes equals aabb.intersectRay exactly', () => {
   it('on grazing rays: per-box t (Float64Array exact, Float32Array rounded) and the hit count', () => {

@@ -142,7 +142,7 @@ describe('simd.transformBoxes rounds to the tightest float32 box as batch does',
 
   it('the tightest-box cases (exact maps, magnitudes, subnormals, cancellation, the float32 range) agree bit for bit, each box in lane 0, lane 1 and the tail', () => {
     simdSwitch.minCount = 0;
-    const cases = tightBoxCases(1703, 2100);
+    const cases = tightBoxCases(1703, 2700);
     // an identity, a signed permutation and the generated maps, over boxes of every regime
     const ms: ArrayLike<number>[] = [
       Float32Array.of(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1),

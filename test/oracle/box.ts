@@ -131,17 +131,17 @@ function affineFrom(rng: Rng, draw: () => number, zeros = 0.15): Float32Array {
 }
 
 /**
- * Float32 boxes and affine float32 matrices for the tightest-box tests, `n` in all, a seventh
+ * Float32 boxes and affine float32 matrices for the tightest-box tests, `n` in all, a ninth
  * in each regime: rotations·scales of ordinary boxes; magnitudes 2^±60; the whole float32 range
  * (bounds beyond it, subnormal products); subnormal boxes and translations; cancellation (the
  * translation the negated float32 nearest the sum of one bound's terms, so that bound is
- * near 0 from terms up to 2^40 times larger); bounds within a rounding of ±2^k; exact maps (signed axis permutations, powers of 2,
+ * near 0 from terms up to 2^40 times larger); bounds within a rounding of ±2^k; bounds within 2^-50 of a float32; a large term absorbing a small one, then cancelled; exact maps (signed axis permutations, powers of 2,
  * integer translations) of boxes with few significant bits.
  */
 export function tightBoxCases(seed: number, n: number): TightCase[] {
   const rng = new Rng(seed);
   const out: TightCase[] = [];
-  const regimes = ['rotation·scale', 'magnitudes 2^±60', 'whole float32 range', 'subnormal', 'cancellation', 'near ±2^k', 'exact maps'];
+  const regimes = ['rotation·scale', 'magnitudes 2^±60', 'whole float32 range', 'subnormal', 'cancellation', 'near ±2^k', 'within 2^-50 of a float32', 'absorbed then cancelled', 'exact maps'];
   for (let i = 0; i < n; i++) {
     const regime = regimes[i % regimes.length];
     let box: { min: Float32Array; max: Float32Array }, m: Float32Array;
@@ -183,6 +183,42 @@ export function tightBoxCases(seed: number, n: number): TightCase[] {
           s += useMax ? Math.max(a, b) : Math.min(a, b);
         }
         m[12 + r] = Math.fround((rng.next() < 0.5 ? -1 : 1) * 2 ** (rng.int(20) - 5) - s);
+      }
+    } else if (regime === 'within 2^-50 of a float32') {
+      // a point box (s, s, s), s a power of 2, so each bound is s·(g + a + b) + t: g a float32, a
+      // tiny (2^-25 … 2^-40 relative), b = −a moved by a few float32 steps of a; the double sum
+      // rounds a + b away or not, so it can land on the far side of g from the exact bound
+      const sc = 2 ** (rng.int(9) - 4);
+      box = { min: Float32Array.of(sc, sc, sc), max: Float32Array.of(sc, sc, sc) };
+      m = new Float32Array(16);
+      m[15] = 1;
+      for (let r = 0; r < 3; r++) {
+        const g = Math.fround((rng.next() < 0.5 ? -1 : 1) * rng.range(0.5, 4));
+        const a = Math.fround(g * 2 ** -(25 + rng.int(16)) * (rng.next() < 0.5 ? -1 : 1) * (1 + rng.next()));
+        const b = Math.fround(-a + (rng.int(7) - 3) * Math.abs(a) * 2 ** -23);
+        const order = [[g, a, b], [a, g, b], [a, b, g], [b, g, a]][rng.int(4)];
+        for (let c = 0; c < 3; c++) m[4 * c + r] = order[c];
+        m[12 + r] = rng.next() < 0.7 ? 0 : Math.fround(g * 2 ** -(20 + rng.int(10)));
+      }
+    } else if (regime === 'absorbed then cancelled') {
+      // per row m·c = (H, q, −H) on a point box c: H + q rounds q's low bits away (H up to 2^40
+      // times larger), −H cancels H exactly, so the double sum is q rounded to H's spacing while
+      // the exact bound is q + t
+      const c = [0, 1, 2].map(() => Math.fround((rng.next() < 0.5 ? -1 : 1) * rng.range(0.5, 2)));
+      box = { min: Float32Array.from(c), max: Float32Array.from(c) };
+      m = new Float32Array(16);
+      m[15] = 1;
+      for (let r = 0; r < 3; r++) {
+        const h = Math.fround((rng.next() < 0.5 ? -1 : 1) * 2 ** (8 + rng.int(33)) * (1 + rng.next()));
+        const q = Math.fround(rng.range(-2, 2));
+        // columns of H, q and −H (−H as −h over the same coordinate: H and −H on one input axis
+        // would be one term, so H and −H sit on two axes whose coordinates are equal)
+        const [i, j, k] = [[0, 1, 2], [1, 0, 2], [0, 2, 1], [2, 1, 0]][rng.int(4)];
+        box.min[k] = box.max[k] = box.min[i];
+        m[4 * i + r] = h;
+        m[4 * j + r] = q;
+        m[4 * k + r] = -h;
+        m[12 + r] = rng.next() < 0.3 ? 0 : Math.fround(rng.range(-1, 1) * 2 ** -(rng.int(20)));
       }
     } else {
       // exact maps: a signed permutation scaled by 2^k, integer translation, boxes of integers·2^-4
