@@ -183,27 +183,22 @@ export function transformBoxes<T extends NumArray>(out: T, boxes: ReadonlyNumArr
       const ex = AFFINE_SUM_ERROR * (a0 * sx + a4 * sy + a8 * sz + a12) + FLOAT32_TINY;
       const ey = AFFINE_SUM_ERROR * (a1 * sx + a5 * sy + a9 * sz + a13) + FLOAT32_TINY;
       const ez = AFFINE_SUM_ERROR * (a2 * sx + a6 * sy + a10 * sz + a14) + FLOAT32_TINY;
-      let g: number, d: number, w: number, cold = false;
-      g = Math.fround(nx); d = nx - g;
-      if (d < -ex) { w = F32_STEP * (g < 0 ? -g : g); g = Math.fround(g - (w > FLOAT32_TINY ? w : FLOAT32_TINY)); } else if (!(d > ex)) cold = true;
-      nx = g;
-      g = Math.fround(fx); d = fx - g;
-      if (d > ex) { w = F32_STEP * (g < 0 ? -g : g); g = Math.fround(g + (w > FLOAT32_TINY ? w : FLOAT32_TINY)); } else if (!(d < -ex)) cold = true;
-      fx = g;
-      g = Math.fround(ny); d = ny - g;
-      if (d < -ey) { w = F32_STEP * (g < 0 ? -g : g); g = Math.fround(g - (w > FLOAT32_TINY ? w : FLOAT32_TINY)); } else if (!(d > ey)) cold = true;
-      ny = g;
-      g = Math.fround(fy); d = fy - g;
-      if (d > ey) { w = F32_STEP * (g < 0 ? -g : g); g = Math.fround(g + (w > FLOAT32_TINY ? w : FLOAT32_TINY)); } else if (!(d < -ey)) cold = true;
-      fy = g;
-      g = Math.fround(nz); d = nz - g;
-      if (d < -ez) { w = F32_STEP * (g < 0 ? -g : g); g = Math.fround(g - (w > FLOAT32_TINY ? w : FLOAT32_TINY)); } else if (!(d > ez)) cold = true;
-      nz = g;
-      g = Math.fround(fz); d = fz - g;
-      if (d > ez) { w = F32_STEP * (g < 0 ? -g : g); g = Math.fround(g + (w > FLOAT32_TINY ? w : FLOAT32_TINY)); } else if (!(d < -ez)) cold = true;
-      fz = g;
+      // (branch-free: the step times 0 or 1; a NaN from ±Infinity goes cold, so Math.max may see it)
+      let g: number, d: number, ok = 1;
+      g = Math.fround(nx); d = nx - g; ok &= +(Math.abs(d) > ex);
+      nx = Math.fround(g - Math.max(F32_STEP * Math.abs(g), FLOAT32_TINY) * +(d < 0));
+      g = Math.fround(fx); d = fx - g; ok &= +(Math.abs(d) > ex);
+      fx = Math.fround(g + Math.max(F32_STEP * Math.abs(g), FLOAT32_TINY) * +(d > 0));
+      g = Math.fround(ny); d = ny - g; ok &= +(Math.abs(d) > ey);
+      ny = Math.fround(g - Math.max(F32_STEP * Math.abs(g), FLOAT32_TINY) * +(d < 0));
+      g = Math.fround(fy); d = fy - g; ok &= +(Math.abs(d) > ey);
+      fy = Math.fround(g + Math.max(F32_STEP * Math.abs(g), FLOAT32_TINY) * +(d > 0));
+      g = Math.fround(nz); d = nz - g; ok &= +(Math.abs(d) > ez);
+      nz = Math.fround(g - Math.max(F32_STEP * Math.abs(g), FLOAT32_TINY) * +(d < 0));
+      g = Math.fround(fz); d = fz - g; ok &= +(Math.abs(d) > ez);
+      fz = Math.fround(g + Math.max(F32_STEP * Math.abs(g), FLOAT32_TINY) * +(d > 0));
       // a bound at ±Infinity (rounded there unchecked, or NaN from a step off it) goes cold too
-      if (cold || !(fx - nx + (fy - ny) + (fz - nz) < Infinity)) {
+      if (ok === 0 || !(fx - nx + (fy - ny) + (fz - nz) < Infinity)) {
         boundAffineTight(out, i, out, i + 3, boxes, i, boxes, i + 3, m);
         continue;
       }
