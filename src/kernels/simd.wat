@@ -303,7 +303,7 @@
     (local $a v128) (local $b v128) (local $empty v128) (local $wild v128)
     (local $nx v128) (local $ny v128) (local $nz v128) (local $fx v128) (local $fy v128) (local $fz v128)
     (local $m0 v128) (local $m1 v128) (local $m2 v128) (local $m4 v128) (local $m5 v128) (local $m6 v128) (local $m8 v128) (local $m9 v128) (local $m10 v128) (local $m12 v128) (local $m13 v128) (local $m14 v128) (local $inf v128) (local $abs0 v128) (local $abs1 v128) (local $abs2 v128) (local $abs4 v128) (local $abs5 v128) (local $abs6 v128) (local $abs8 v128) (local $abs9 v128) (local $abs10 v128) (local $abs12 v128) (local $abs13 v128) (local $abs14 v128) (local $sumError v128) (local $step v128) (local $tiny v128)
-    (local $sx v128) (local $sy v128) (local $sz v128) (local $e v128) (local $g v128) (local $d v128) (local $cold v128)
+    (local $sx v128) (local $sy v128) (local $sz v128) (local $e v128) (local $g v128) (local $d v128) (local $cold v128) (local $ok v128) (local $zero v128)
     (if (i32.eqz (i32.and
           (i32.and (f64.eq (f64.load offset=24 (i32.const 0)) (f64.const 0))
                    (f64.eq (f64.load offset=56 (i32.const 0)) (f64.const 0)))
@@ -342,6 +342,7 @@
     (local.set $sumError (v128.load64_splat offset=960 (i32.const 0)))
     (local.set $step (v128.load64_splat offset=968 (i32.const 0)))
     (local.set $tiny (v128.load64_splat offset=976 (i32.const 0)))
+    (local.set $zero (v128.const f64x2 0 0))
     (if (i32.eqz (local.get $n)) (then (return (i32.const 0))))
     (loop $B
       (local.set $two (i32.ge_s (local.get $n) (i32.const 2)))
@@ -414,13 +415,14 @@
       ;; (; tightest box ;) keep in sync with batch.transformBoxes's `if (f32)` block (the out here
       ;; is always float32): per axis the sum's error bound e = AFFINE_SUM_ERROR·(|m_i0|·sx +
       ;; |m_i4|·sy + |m_i8|·sz + |t_i|) + FLOAT32_TINY with s = |min| + |max| per input axis; per
-      ;; bound v its nearest float32 g (demote, promote), d = v − g; a minimum is g stepped down
-      ;; (fround(g − max(F32_STEP·|g|, FLOAT32_TINY))) when d < −e, else g; a maximum g stepped up
-      ;; when d > e, else g; a lane where some |d| ≤ e is cold (the JS path $tight for that box)
+      ;; bound v its nearest float32 g (demote, promote), d = v − g; a minimum is
+      ;; fround(g − max(F32_STEP·|g|, FLOAT32_TINY) masked by d < 0), a maximum fround(g + … masked
+      ;; by d > 0) (the JS multiplies by 0 or 1); a lane where some |d| ≤ e, or where a bound is
+      ;; ±Infinity or NaN, is cold (the JS path $tight for that box; the JS goes cold alike)
       (local.set $sx (f64x2.add (f64x2.abs (local.get $x0)) (f64x2.abs (local.get $x1))))
       (local.set $sy (f64x2.add (f64x2.abs (local.get $y0)) (f64x2.abs (local.get $y1))))
       (local.set $sz (f64x2.add (f64x2.abs (local.get $z0)) (f64x2.abs (local.get $z1))))
-      (local.set $cold (v128.const i64x2 0 0))
+      (local.set $ok (v128.const i64x2 -1 -1))
       (local.set $e (f64x2.add (f64x2.mul (local.get $sumError)
         (f64x2.add (f64x2.add (f64x2.add
           (f64x2.mul (local.get $abs0) (local.get $sx))
@@ -430,22 +432,16 @@
         (local.get $tiny)))
       (local.set $g (f64x2.promote_low_f32x4 (f32x4.demote_f64x2_zero (local.get $nx))))
       (local.set $d (f64x2.sub (local.get $nx) (local.get $g)))
-      (local.set $nx (v128.bitselect
-        (f64x2.promote_low_f32x4 (f32x4.demote_f64x2_zero (f64x2.sub (local.get $g)
-          (f64x2.pmax (local.get $tiny) (f64x2.mul (local.get $step) (f64x2.abs (local.get $g)))))))
-        (local.get $g)
-        (f64x2.lt (local.get $d) (f64x2.neg (local.get $e)))))
-      (local.set $cold (v128.or (local.get $cold) (v128.not (v128.or
-        (f64x2.lt (local.get $d) (f64x2.neg (local.get $e))) (f64x2.gt (local.get $d) (local.get $e))))))
+      (local.set $ok (v128.and (local.get $ok) (f64x2.gt (f64x2.abs (local.get $d)) (local.get $e))))
+      (local.set $nx (f64x2.promote_low_f32x4 (f32x4.demote_f64x2_zero (f64x2.sub (local.get $g) (v128.and
+        (f64x2.pmax (local.get $tiny) (f64x2.mul (local.get $step) (f64x2.abs (local.get $g))))
+        (f64x2.lt (local.get $d) (local.get $zero)))))))
       (local.set $g (f64x2.promote_low_f32x4 (f32x4.demote_f64x2_zero (local.get $fx))))
       (local.set $d (f64x2.sub (local.get $fx) (local.get $g)))
-      (local.set $fx (v128.bitselect
-        (f64x2.promote_low_f32x4 (f32x4.demote_f64x2_zero (f64x2.add (local.get $g)
-          (f64x2.pmax (local.get $tiny) (f64x2.mul (local.get $step) (f64x2.abs (local.get $g)))))))
-        (local.get $g)
-        (f64x2.gt (local.get $d) (local.get $e))))
-      (local.set $cold (v128.or (local.get $cold) (v128.not (v128.or
-        (f64x2.gt (local.get $d) (local.get $e)) (f64x2.lt (local.get $d) (f64x2.neg (local.get $e)))))))
+      (local.set $ok (v128.and (local.get $ok) (f64x2.gt (f64x2.abs (local.get $d)) (local.get $e))))
+      (local.set $fx (f64x2.promote_low_f32x4 (f32x4.demote_f64x2_zero (f64x2.add (local.get $g) (v128.and
+        (f64x2.pmax (local.get $tiny) (f64x2.mul (local.get $step) (f64x2.abs (local.get $g))))
+        (f64x2.gt (local.get $d) (local.get $zero)))))))
       (local.set $e (f64x2.add (f64x2.mul (local.get $sumError)
         (f64x2.add (f64x2.add (f64x2.add
           (f64x2.mul (local.get $abs1) (local.get $sx))
@@ -455,22 +451,16 @@
         (local.get $tiny)))
       (local.set $g (f64x2.promote_low_f32x4 (f32x4.demote_f64x2_zero (local.get $ny))))
       (local.set $d (f64x2.sub (local.get $ny) (local.get $g)))
-      (local.set $ny (v128.bitselect
-        (f64x2.promote_low_f32x4 (f32x4.demote_f64x2_zero (f64x2.sub (local.get $g)
-          (f64x2.pmax (local.get $tiny) (f64x2.mul (local.get $step) (f64x2.abs (local.get $g)))))))
-        (local.get $g)
-        (f64x2.lt (local.get $d) (f64x2.neg (local.get $e)))))
-      (local.set $cold (v128.or (local.get $cold) (v128.not (v128.or
-        (f64x2.lt (local.get $d) (f64x2.neg (local.get $e))) (f64x2.gt (local.get $d) (local.get $e))))))
+      (local.set $ok (v128.and (local.get $ok) (f64x2.gt (f64x2.abs (local.get $d)) (local.get $e))))
+      (local.set $ny (f64x2.promote_low_f32x4 (f32x4.demote_f64x2_zero (f64x2.sub (local.get $g) (v128.and
+        (f64x2.pmax (local.get $tiny) (f64x2.mul (local.get $step) (f64x2.abs (local.get $g))))
+        (f64x2.lt (local.get $d) (local.get $zero)))))))
       (local.set $g (f64x2.promote_low_f32x4 (f32x4.demote_f64x2_zero (local.get $fy))))
       (local.set $d (f64x2.sub (local.get $fy) (local.get $g)))
-      (local.set $fy (v128.bitselect
-        (f64x2.promote_low_f32x4 (f32x4.demote_f64x2_zero (f64x2.add (local.get $g)
-          (f64x2.pmax (local.get $tiny) (f64x2.mul (local.get $step) (f64x2.abs (local.get $g)))))))
-        (local.get $g)
-        (f64x2.gt (local.get $d) (local.get $e))))
-      (local.set $cold (v128.or (local.get $cold) (v128.not (v128.or
-        (f64x2.gt (local.get $d) (local.get $e)) (f64x2.lt (local.get $d) (f64x2.neg (local.get $e)))))))
+      (local.set $ok (v128.and (local.get $ok) (f64x2.gt (f64x2.abs (local.get $d)) (local.get $e))))
+      (local.set $fy (f64x2.promote_low_f32x4 (f32x4.demote_f64x2_zero (f64x2.add (local.get $g) (v128.and
+        (f64x2.pmax (local.get $tiny) (f64x2.mul (local.get $step) (f64x2.abs (local.get $g))))
+        (f64x2.gt (local.get $d) (local.get $zero)))))))
       (local.set $e (f64x2.add (f64x2.mul (local.get $sumError)
         (f64x2.add (f64x2.add (f64x2.add
           (f64x2.mul (local.get $abs2) (local.get $sx))
@@ -480,25 +470,19 @@
         (local.get $tiny)))
       (local.set $g (f64x2.promote_low_f32x4 (f32x4.demote_f64x2_zero (local.get $nz))))
       (local.set $d (f64x2.sub (local.get $nz) (local.get $g)))
-      (local.set $nz (v128.bitselect
-        (f64x2.promote_low_f32x4 (f32x4.demote_f64x2_zero (f64x2.sub (local.get $g)
-          (f64x2.pmax (local.get $tiny) (f64x2.mul (local.get $step) (f64x2.abs (local.get $g)))))))
-        (local.get $g)
-        (f64x2.lt (local.get $d) (f64x2.neg (local.get $e)))))
-      (local.set $cold (v128.or (local.get $cold) (v128.not (v128.or
-        (f64x2.lt (local.get $d) (f64x2.neg (local.get $e))) (f64x2.gt (local.get $d) (local.get $e))))))
+      (local.set $ok (v128.and (local.get $ok) (f64x2.gt (f64x2.abs (local.get $d)) (local.get $e))))
+      (local.set $nz (f64x2.promote_low_f32x4 (f32x4.demote_f64x2_zero (f64x2.sub (local.get $g) (v128.and
+        (f64x2.pmax (local.get $tiny) (f64x2.mul (local.get $step) (f64x2.abs (local.get $g))))
+        (f64x2.lt (local.get $d) (local.get $zero)))))))
       (local.set $g (f64x2.promote_low_f32x4 (f32x4.demote_f64x2_zero (local.get $fz))))
       (local.set $d (f64x2.sub (local.get $fz) (local.get $g)))
-      (local.set $fz (v128.bitselect
-        (f64x2.promote_low_f32x4 (f32x4.demote_f64x2_zero (f64x2.add (local.get $g)
-          (f64x2.pmax (local.get $tiny) (f64x2.mul (local.get $step) (f64x2.abs (local.get $g)))))))
-        (local.get $g)
-        (f64x2.gt (local.get $d) (local.get $e))))
-      (local.set $cold (v128.or (local.get $cold) (v128.not (v128.or
-        (f64x2.gt (local.get $d) (local.get $e)) (f64x2.lt (local.get $d) (f64x2.neg (local.get $e)))))))
+      (local.set $ok (v128.and (local.get $ok) (f64x2.gt (f64x2.abs (local.get $d)) (local.get $e))))
+      (local.set $fz (f64x2.promote_low_f32x4 (f32x4.demote_f64x2_zero (f64x2.add (local.get $g) (v128.and
+        (f64x2.pmax (local.get $tiny) (f64x2.mul (local.get $step) (f64x2.abs (local.get $g))))
+        (f64x2.gt (local.get $d) (local.get $zero)))))))
       ;; (; beyond float32 ;) a bound at ±Infinity (rounded there unchecked, or NaN from a step off
       ;; it) is cold too: !(fx − nx + (fy − ny) + (fz − nz) < Infinity)
-      (local.set $cold (v128.or (local.get $cold) (v128.not (f64x2.lt
+      (local.set $cold (v128.not (v128.and (local.get $ok) (f64x2.lt
         (f64x2.add (f64x2.add
           (f64x2.sub (local.get $fx) (local.get $nx))
           (f64x2.sub (local.get $fy) (local.get $ny)))
