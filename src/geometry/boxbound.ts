@@ -6,7 +6,7 @@
  * `hi[hiAt..hiAt+2]`, so one serves `{ min, max }` boxes (`out.min, 0, out.max, 0`) and packed ones
  * (`out, i, out, i + 3`).
  *
- * Outward rounding (DESIGN.md, "conservative results"). The bound is computed in double; its value
+ * Outward rounding (a float32 result is conservative). The bound is computed in double; its value
  * `v` on an axis differs from the exact value by at most `err` (bounded per method below). When the
  * destination is a `Float32Array`, the minimum is stored as `v − (err + W·|v| + TINY)` and the
  * maximum as `v + (…)`, where `W = 2^-24·(1 + 2^-20)`: round-to-nearest float32 moves a value `x` by
