@@ -6,7 +6,7 @@
  * Free functions take structural types ({@link AABBLike}), so plain `{ min: [..], max: [..] }`
  * objects work; the {@link AABB} class (last in this file) holds one `Float32Array` of 6.
  */
-import { AFFINE_SUM_ERROR, FLOAT32_MAX, FLOAT32_TINY, FLOAT32_WIDEN, boundCorners, boundUnbounded } from './boxbound.js';
+import { AFFINE_SUM_ERROR, F32_STEP, FLOAT32_TINY, boundAffineTight, boundCorners, boundUnbounded } from './boxbound.js';
 import { checkFloat32, checkNumbers, formatTuple, fromJSONNumbers, inspectable, jsonObject, toJSONNumbers, type JSONNumber } from '../core/scalar.js';
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import type { RayLike } from './ray.js';
@@ -204,10 +204,12 @@ export function surfaceArea(box: AABBLike): number {
 
 /**
  * A box containing the image of `box` under the 4×4 matrix `m` (column-major, translation in
- * `m[12..14]`), written to `out` (may alias `box`): the smallest such box computed in double,
- * rounded outward when stored to float32, so it contains the exact image (DESIGN.md,
- * "conservative results"; the argument is in boxbound.ts). A `Float64Array` or plain-array `out`
- * keeps the double bound.
+ * `m[12..14]`), written to `out` (may alias `box`). Affine `m`, float32 `out`: the smallest
+ * float32 box that contains the exact image (each bound rounded outward from its exact value), when
+ * the box and `m` hold float32 values, so an exact map (identity, axis permutation, power-of-2
+ * scale, integer translation) returns the box unchanged; other inputs and projective `m`: the
+ * double bound rounded outward by its error bound (the argument is in boxbound.ts). A
+ * `Float64Array` or plain-array `out` keeps the double bound.
  *
  * - Affine `m` (last row exactly `0 0 0 1`): Arvo's method, per output axis the sum of the
  *   smaller and of the larger of `m_ij·min_j`, `m_ij·max_j`; the same bound as the centre/extent
@@ -269,25 +271,33 @@ export function transform<T extends MutableAABBLike>(out: T, box: AABBLike, m: R
     nx += m12; ny += m13; nz += m14;
     fx += m12; fy += m13; fz += m14;
     if (f32) {
-      // outward (boxbound.ts has the argument): the sum's double error, then half a float32 ulp
+      // the tightest float32 box (boxbound.ts has the argument): the sum's double error e, each
+      // bound rounded to its nearest float32 g and stepped outward when v − g shows the exact bound
+      // is beyond g; undecided (|v − g| ≤ e) or beyond the float32 range, the exact cold path
       const sx = Math.abs(x0) + Math.abs(x1);
       const sy = Math.abs(y0) + Math.abs(y1);
       const sz = Math.abs(z0) + Math.abs(z1);
       const ex = AFFINE_SUM_ERROR * (Math.abs(m0) * sx + Math.abs(m4) * sy + Math.abs(m8) * sz + Math.abs(m12)) + FLOAT32_TINY;
       const ey = AFFINE_SUM_ERROR * (Math.abs(m1) * sx + Math.abs(m5) * sy + Math.abs(m9) * sz + Math.abs(m13)) + FLOAT32_TINY;
       const ez = AFFINE_SUM_ERROR * (Math.abs(m2) * sx + Math.abs(m6) * sy + Math.abs(m10) * sz + Math.abs(m14)) + FLOAT32_TINY;
-      nx -= ex + FLOAT32_WIDEN * Math.abs(nx); fx += ex + FLOAT32_WIDEN * Math.abs(fx);
-      ny -= ey + FLOAT32_WIDEN * Math.abs(ny); fy += ey + FLOAT32_WIDEN * Math.abs(fy);
-      nz -= ez + FLOAT32_WIDEN * Math.abs(nz); fz += ez + FLOAT32_WIDEN * Math.abs(fz);
-      // a bound beyond the float32 range stays on its side (a rare branch: a select of a constant
-      // into every bound made V8 box the doubles)
-      if (nx > FLOAT32_MAX || ny > FLOAT32_MAX || nz > FLOAT32_MAX || fx < -FLOAT32_MAX || fy < -FLOAT32_MAX || fz < -FLOAT32_MAX) {
-        if (nx > FLOAT32_MAX) nx = FLOAT32_MAX;
-        if (ny > FLOAT32_MAX) ny = FLOAT32_MAX;
-        if (nz > FLOAT32_MAX) nz = FLOAT32_MAX;
-        if (fx < -FLOAT32_MAX) fx = -FLOAT32_MAX;
-        if (fy < -FLOAT32_MAX) fy = -FLOAT32_MAX;
-        if (fz < -FLOAT32_MAX) fz = -FLOAT32_MAX;
+      // (branch-free: the step times 0 or 1; a NaN from ±Infinity goes cold, so Math.max may see it)
+      let g: number, d: number, ok = 1;
+      g = Math.fround(nx); d = nx - g; ok &= +(Math.abs(d) > ex);
+      nx = Math.fround(g - Math.max(F32_STEP * Math.abs(g), FLOAT32_TINY) * +(d < 0));
+      g = Math.fround(fx); d = fx - g; ok &= +(Math.abs(d) > ex);
+      fx = Math.fround(g + Math.max(F32_STEP * Math.abs(g), FLOAT32_TINY) * +(d > 0));
+      g = Math.fround(ny); d = ny - g; ok &= +(Math.abs(d) > ey);
+      ny = Math.fround(g - Math.max(F32_STEP * Math.abs(g), FLOAT32_TINY) * +(d < 0));
+      g = Math.fround(fy); d = fy - g; ok &= +(Math.abs(d) > ey);
+      fy = Math.fround(g + Math.max(F32_STEP * Math.abs(g), FLOAT32_TINY) * +(d > 0));
+      g = Math.fround(nz); d = nz - g; ok &= +(Math.abs(d) > ez);
+      nz = Math.fround(g - Math.max(F32_STEP * Math.abs(g), FLOAT32_TINY) * +(d < 0));
+      g = Math.fround(fz); d = fz - g; ok &= +(Math.abs(d) > ez);
+      fz = Math.fround(g + Math.max(F32_STEP * Math.abs(g), FLOAT32_TINY) * +(d > 0));
+      // a bound at ±Infinity (rounded there unchecked, or NaN from a step off it) goes cold too
+      if (ok === 0 || !(fx - nx + (fy - ny) + (fz - nz) < Infinity)) {
+        boundAffineTight(out.min, 0, out.max, 0, lo, 0, hi, 0, m);
+        return out;
       }
     }
     const lo2 = out.min, hi2 = out.max;

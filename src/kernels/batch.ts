@@ -17,7 +17,7 @@ import { divideByW } from '../core/vec3.js';
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import type { RayLike } from '../geometry/ray.js';
 import { RAY_FAR_PAD } from '../geometry/aabb.js';
-import { AFFINE_SUM_ERROR, FLOAT32_MAX, FLOAT32_TINY, FLOAT32_WIDEN, boundCorners, boundUnbounded } from '../geometry/boxbound.js';
+import { AFFINE_SUM_ERROR, F32_STEP, FLOAT32_TINY, boundAffineTight, boundCorners, boundUnbounded } from '../geometry/boxbound.js';
 import { dominantAxis, exactSignDifference, settleDistance, T_MARGIN } from '../geometry/watertight.js';
 import type { FrustumLike } from '../geometry/frustum.js';
 
@@ -114,8 +114,9 @@ export function transformNormals<T extends NumArray>(out: T, normals: ReadonlyNu
 
 /**
  * Boxes (6 floats each: `minx miny minz maxx maxy maxz`) mapped by `m`, each written as the
- * bound of its image, exactly as `aabb.transform` (bit for bit, the outward rounding of a
- * `Float32Array` `out` included; a `Float64Array` or plain-array `out` keeps the double bound):
+ * bound of its image, exactly as `aabb.transform` (bit for bit: into a `Float32Array`, for an
+ * affine `m` and float32 values, the tightest float32 box that contains the exact image, else the
+ * outward-rounded double bound; a `Float64Array` or plain-array `out` keeps the double bound):
  * Arvo's min/max form for an affine `m` (chosen once per call), eight corners with the w-divide for
  * a projective one (the infinite box when the box reaches `w = 0`). Empty boxes stay empty; boxes
  * with an infinite side follow `aabb.transform`'s rule. Returns `out`.
@@ -173,25 +174,33 @@ export function transformBoxes<T extends NumArray>(out: T, boxes: ReadonlyNumArr
     nx += m12; ny += m13; nz += m14;
     fx += m12; fy += m13; fz += m14;
     if (f32) {
-      // outward (boxbound.ts has the argument): the sum's double error, then half a float32 ulp
+      // the tightest float32 box (boxbound.ts has the argument): the sum's double error e, each
+      // bound rounded to its nearest float32 g and stepped outward when v − g shows the exact bound
+      // is beyond g; undecided (|v − g| ≤ e) or beyond the float32 range, the exact cold path
       const sx = Math.abs(x0) + Math.abs(x1);
       const sy = Math.abs(y0) + Math.abs(y1);
       const sz = Math.abs(z0) + Math.abs(z1);
       const ex = AFFINE_SUM_ERROR * (a0 * sx + a4 * sy + a8 * sz + a12) + FLOAT32_TINY;
       const ey = AFFINE_SUM_ERROR * (a1 * sx + a5 * sy + a9 * sz + a13) + FLOAT32_TINY;
       const ez = AFFINE_SUM_ERROR * (a2 * sx + a6 * sy + a10 * sz + a14) + FLOAT32_TINY;
-      nx -= ex + FLOAT32_WIDEN * Math.abs(nx); fx += ex + FLOAT32_WIDEN * Math.abs(fx);
-      ny -= ey + FLOAT32_WIDEN * Math.abs(ny); fy += ey + FLOAT32_WIDEN * Math.abs(fy);
-      nz -= ez + FLOAT32_WIDEN * Math.abs(nz); fz += ez + FLOAT32_WIDEN * Math.abs(fz);
-      // a bound beyond the float32 range stays on its side (a rare branch: a select of a constant
-      // into every bound made V8 box the doubles)
-      if (nx > FLOAT32_MAX || ny > FLOAT32_MAX || nz > FLOAT32_MAX || fx < -FLOAT32_MAX || fy < -FLOAT32_MAX || fz < -FLOAT32_MAX) {
-        if (nx > FLOAT32_MAX) nx = FLOAT32_MAX;
-        if (ny > FLOAT32_MAX) ny = FLOAT32_MAX;
-        if (nz > FLOAT32_MAX) nz = FLOAT32_MAX;
-        if (fx < -FLOAT32_MAX) fx = -FLOAT32_MAX;
-        if (fy < -FLOAT32_MAX) fy = -FLOAT32_MAX;
-        if (fz < -FLOAT32_MAX) fz = -FLOAT32_MAX;
+      // (branch-free: the step times 0 or 1; a NaN from ±Infinity goes cold, so Math.max may see it)
+      let g: number, d: number, ok = 1;
+      g = Math.fround(nx); d = nx - g; ok &= +(Math.abs(d) > ex);
+      nx = Math.fround(g - Math.max(F32_STEP * Math.abs(g), FLOAT32_TINY) * +(d < 0));
+      g = Math.fround(fx); d = fx - g; ok &= +(Math.abs(d) > ex);
+      fx = Math.fround(g + Math.max(F32_STEP * Math.abs(g), FLOAT32_TINY) * +(d > 0));
+      g = Math.fround(ny); d = ny - g; ok &= +(Math.abs(d) > ey);
+      ny = Math.fround(g - Math.max(F32_STEP * Math.abs(g), FLOAT32_TINY) * +(d < 0));
+      g = Math.fround(fy); d = fy - g; ok &= +(Math.abs(d) > ey);
+      fy = Math.fround(g + Math.max(F32_STEP * Math.abs(g), FLOAT32_TINY) * +(d > 0));
+      g = Math.fround(nz); d = nz - g; ok &= +(Math.abs(d) > ez);
+      nz = Math.fround(g - Math.max(F32_STEP * Math.abs(g), FLOAT32_TINY) * +(d < 0));
+      g = Math.fround(fz); d = fz - g; ok &= +(Math.abs(d) > ez);
+      fz = Math.fround(g + Math.max(F32_STEP * Math.abs(g), FLOAT32_TINY) * +(d > 0));
+      // a bound at ±Infinity (rounded there unchecked, or NaN from a step off it) goes cold too
+      if (ok === 0 || !(fx - nx + (fy - ny) + (fz - nz) < Infinity)) {
+        boundAffineTight(out, i, out, i + 3, boxes, i, boxes, i + 3, m);
+        continue;
       }
     }
     out[i] = nx; out[i + 1] = ny; out[i + 2] = nz;
