@@ -11,11 +11,11 @@ import * as THREE from 'three';
 import * as ra from '../src/geometry/aabb.js';
 import { Ray as RayClass, inverseDirection } from '../src/geometry/ray.js';
 import { intersectRayBoxes } from '../src/kernels/batch.js';
-import { Rng } from '../test/oracle/rng.js';
-import { f32Steps } from '../test/oracle/ulp.js';
-import { tightestBox } from '../test/oracle/boxexact.js';
-import { randomAffine as oracleAffine } from '../test/oracle/box.js';
-import { exactRayBox, grazingCases } from '../test/oracle/raybox.js';
+import { Rng } from '../oracle/rng.js';
+import { f32Steps } from '../oracle/ulp.js';
+import { tightestBox } from '../oracle/boxexact.js';
+import { randomAffine as oracleAffine } from '../oracle/box.js';
+import { exactRayBox, grazingCases } from '../oracle/raybox.js';
 import { POOL, type SpeedCase } from './harness.js';
 import { Errors, Rate, type Accuracy, type AccuracyOptions } from './stats.js';
 import type { Family } from './family.js';
@@ -269,7 +269,7 @@ const boxMethods: [string, string, string, BoxT][] = [
 
 /**
  * Float32 values by which the worst face of `got` lies beyond the face of `tight`, the smallest
- * float32 box containing the exact image (test/oracle/boxexact.ts `tightestBox`): 0 for the tightest
+ * float32 box containing the exact image (oracle/boxexact.ts `tightestBox`): 0 for the tightest
  * box; Infinity (a failure) when some face lies inside it, so the box misses part of the image, or is NaN.
  */
 export function boxUlpsBeyondTightest(got: Box, tight: { min: number[]; max: number[] }): number {

@@ -8,7 +8,7 @@
  */
 import { readdirSync, readFileSync, writeFileSync, mkdirSync } from 'node:fs';
 import { join } from 'node:path';
-import type { AccuracyRecord } from '../test/oracle/report.js';
+import type { AccuracyRecord } from '../oracle/report.js';
 
 function num(x: number | undefined): string {
   if (x === undefined) return '';

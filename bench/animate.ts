@@ -1,14 +1,14 @@
 /**
  * Animated bounds: raymath's AnimatedTransform.motionBounds, the union of the two key boxes (the
  * naive bound) and plain sampling at 8 times, against the swept box of the oracle
- * (test/oracle/animate.ts, 1024 sample times of the decomposed keys). Error: the rate of bounds
+ * (oracle/animate.ts, 1024 sample times of the decomposed keys). Error: the rate of bounds
  * that fail to contain the swept box (by more than 1e-5 of its size).
  */
 import { do_not_optimize } from 'mitata';
 import { AnimatedTransform } from '../src/motion/animate.js';
 import * as ra from '../src/geometry/aabb.js';
-import { Rng } from '../test/oracle/rng.js';
-import { composeTRS, decompose64, sweptBox64, corners, qmul, axisAngle, type TRS, type V3 } from '../test/oracle/animate.js';
+import { Rng } from '../oracle/rng.js';
+import { composeTRS, decompose64, sweptBox64, corners, qmul, axisAngle, type TRS, type V3 } from '../oracle/animate.js';
 import { POOL, type SpeedCase } from './harness.js';
 import { Errors, Rate, type Accuracy, type AccuracyOptions } from './stats.js';
 import type { Family } from './family.js';

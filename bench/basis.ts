@@ -6,8 +6,8 @@
 import { do_not_optimize } from 'mitata';
 import * as rv from '../src/core/vec3.js';
 import * as chapter from '../src/chapter/chapter.js';
-import { Rng } from '../test/oracle/rng.js';
-import { orthonormalityError } from '../test/oracle/vec3.js';
+import { Rng } from '../oracle/rng.js';
+import { orthonormalityError } from '../oracle/vec3.js';
 import { POOL, type SpeedCase } from './harness.js';
 import { Errors, type Accuracy, type AccuracyOptions } from './stats.js';
 import type { Family } from './family.js';

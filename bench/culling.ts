@@ -2,8 +2,8 @@
  * Culling: frustum tests per volume (raymath's tiers vs three's Frustum.intersectsBox /
  * intersectsSphere on the same volumes), batch.cullBoxes vs a three loop over Box3s, ray–sphere
  * (Haines et al.'s robust form vs three's Ray.intersectSphere) and the bounding-sphere tiers.
- * Errors: false culls and false keeps against the exact clip volume (test/oracle/frustum.ts) on
- * adversarial volumes at the frustum's faces, edges and corners (test/oracle/culling.ts); ray–sphere
+ * Errors: false culls and false keeps against the exact clip volume (oracle/frustum.ts) on
+ * adversarial volumes at the frustum's faces, edges and corners (oracle/culling.ts); ray–sphere
  * t against the exact root; sphere radius against the minimal one.
  */
 import { do_not_optimize } from 'mitata';
@@ -11,10 +11,10 @@ import * as THREE from 'three';
 import * as fr from '../src/geometry/frustum.js';
 import * as sp from '../src/geometry/sphere.js';
 import * as rb from '../src/kernels/batch.js';
-import { Rng } from '../test/oracle/rng.js';
-import { adversarialBoxes, adversarialOBBs, adversarialSpheres, cullingScenes, type Placement, type Scene } from '../test/oracle/culling.js';
-import { distanceToVolume, exactVolume, meets, meetsBox, obbSolid, sphereSeparatedByPlane, type ExactVolume } from '../test/oracle/frustum.js';
-import { minimalRadiusBrute, raySphereExact } from '../test/oracle/sphere.js';
+import { Rng } from '../oracle/rng.js';
+import { adversarialBoxes, adversarialOBBs, adversarialSpheres, cullingScenes, type Placement, type Scene } from '../oracle/culling.js';
+import { distanceToVolume, exactVolume, meets, meetsBox, obbSolid, sphereSeparatedByPlane, type ExactVolume } from '../oracle/frustum.js';
+import { minimalRadiusBrute, raySphereExact } from '../oracle/sphere.js';
 import { POOL, type SpeedCase } from './harness.js';
 import { Errors, Rate, type Accuracy, type AccuracyOptions } from './stats.js';
 import type { Family } from './family.js';

@@ -5,7 +5,7 @@
  * (`mat4.relativeToEye`, view built at the origin); world positions split high/low
  * (`vec3.splitHighLow`, the shader subtracting the split eye); and everything in float64. The
  * float32 pipelines run as a vertex shader does (each operation rounded to float32); the error is
- * in pixels against the camera's geometry in double (test/oracle/largeworld.ts). Speed: the cost
+ * in pixels against the camera's geometry in double (oracle/largeworld.ts). Speed: the cost
  * of each per matrix and per 10^4 points.
  */
 import { do_not_optimize } from 'mitata';
@@ -13,8 +13,8 @@ import { mat4 as glMat4 } from 'gl-matrix';
 import * as rm from '../src/core/mat4.js';
 import * as rv from '../src/core/vec3.js';
 import * as rb from '../src/kernels/batch.js';
-import { Rng } from '../test/oracle/rng.js';
-import { VIEWPORT, clipToPixel, exactDifference, pixel64, shaderTransform } from '../test/oracle/largeworld.js';
+import { Rng } from '../oracle/rng.js';
+import { VIEWPORT, clipToPixel, exactDifference, pixel64, shaderTransform } from '../oracle/largeworld.js';
 import { POOL, type SpeedCase } from './harness.js';
 import { Errors, type Accuracy, type AccuracyOptions } from './stats.js';
 import type { Family } from './family.js';

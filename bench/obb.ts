@@ -2,14 +2,14 @@
  * Oriented boxes: OBB–OBB (raymath's robust 15-axis test, the same test without its robustness
  * fix, three's OBB.intersectsOBB) and ray–OBB (projection onto the axes vs three's 4×4 inverse).
  * Error: false-result rate against the float64 separation oracle on random, nearly parallel and
- * adversarial float32 beam pairs (test/oracle/obb.ts).
+ * adversarial float32 beam pairs (oracle/obb.ts).
  */
 import { do_not_optimize } from 'mitata';
 import * as THREE from 'three';
 import { OBB as ThreeOBB } from 'three/examples/jsm/math/OBB.js';
 import * as ro from '../src/geometry/obb.js';
-import { Rng } from '../test/oracle/rng.js';
-import { randomPair, nearlyParallelPair, beamPair, contactPair, pairScale, ericsonSat, type Box, type Pair } from '../test/oracle/obb.js';
+import { Rng } from '../oracle/rng.js';
+import { randomPair, nearlyParallelPair, beamPair, contactPair, pairScale, ericsonSat, type Box, type Pair } from '../oracle/obb.js';
 import { POOL, type SpeedCase } from './harness.js';
 import { Rate, type Accuracy, type AccuracyOptions } from './stats.js';
 import type { Family } from './family.js';

@@ -1,7 +1,7 @@
 /**
  * The benchmark runner (`npm run bench`, `npm run bench -- --quick`):
  * 1. the speed table — median ns per operation for raymath and its peers, ratios, targets;
- * 2. accuracy beside speed — each family's methods against the oracles of test/oracle/;
+ * 2. accuracy beside speed — each family's methods against the oracles of oracle/;
  * 3. docs/bench/results.json, the charts (docs/bench/overview.svg and one SVG per family) and docs/stability.md.
  *
  * Options: --quick (fewer samples and inputs, under a minute; writes to dist/bench-quick/ so the

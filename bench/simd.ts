@@ -3,7 +3,7 @@
  * beside three.js and gl-matrix loops: points (affine and projective), boxes, one ray against
  * 10^3 and 10^5 boxes with the ray fixed and with rays changing call to call (so the branch
  * predictor cannot learn the hit pattern), and frustum culling of 10^4 boxes at a frustum's faces,
- * edges and corners (test/oracle/culling.ts). Times are ns per element. Also: what copying a caller's
+ * edges and corners (oracle/culling.ts). Times are ns per element. Also: what copying a caller's
  * own arrays into the arena and back costs, the batch size below which SIMD does not pay, the
  * JS/SIMD ratio in several fresh processes (the JS kernels' speed is bimodal across processes),
  * and the C -O3 figure of the same kernels (bench/c/kernels.c, when a C compiler exists).
@@ -24,10 +24,10 @@ import { fileURLToPath } from 'node:url';
 import * as rb from '../src/kernels/batch.js';
 import * as rs from '../src/kernels/simd.js';
 import * as fr from '../src/geometry/frustum.js';
-import { adversarialBoxes as boxesAtFrustum, cullingScenes } from '../test/oracle/culling.js';
-import { randomAffine, randomProjective } from '../test/oracle/box.js';
-import { randomBox } from '../test/oracle/raybox.js';
-import { Rng } from '../test/oracle/rng.js';
+import { adversarialBoxes as boxesAtFrustum, cullingScenes } from '../oracle/culling.js';
+import { randomAffine, randomProjective } from '../oracle/box.js';
+import { randomBox } from '../oracle/raybox.js';
+import { Rng } from '../oracle/rng.js';
 import type { SpeedCase } from './harness.js';
 import type { Family } from './family.js';
 

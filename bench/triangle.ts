@@ -12,12 +12,12 @@ import { do_not_optimize } from 'mitata';
 import * as THREE from 'three';
 import * as rt from '../src/geometry/triangle.js';
 import * as rb from '../src/kernels/batch.js';
-import { Rng } from '../test/oracle/rng.js';
+import { Rng } from '../oracle/rng.js';
 import {
   aimedRays, exactMeetsAround, exactRayTriangle, triangleCases, triangleOf, watertightMeshes, distanceToTriangle64,
   farGrid, TRIANGLE_REGIMES, type AimedRay, type TriangleCase,
-} from '../test/oracle/triangle.js';
-import type { Mesh } from '../test/oracle/normals.js';
+} from '../oracle/triangle.js';
+import type { Mesh } from '../oracle/normals.js';
 import { POOL, type SpeedCase } from './harness.js';
 import { Errors, Rate, type Accuracy, type AccuracyOptions } from './stats.js';
 import type { Family } from './family.js';

@@ -1,11 +1,11 @@
 /**
  * The benchmark's accuracy half measures what it claims: errors come from the oracles of
- * test/oracle/, broken methods score large errors, NaN is counted rather than hidden, and the
+ * oracle/, broken methods score large errors, NaN is counted rather than hidden, and the
  * chart and stability report are built from the measured rows. Small input sets (fast).
  */
 import { describe, expect, it } from 'vitest';
-import { Rng } from '../oracle/rng.js';
-import { frisvadBasis as oracleFrisvad, orthonormalityError } from '../oracle/vec3.js';
+import { Rng } from '../../oracle/rng.js';
+import { frisvadBasis as oracleFrisvad, orthonormalityError } from '../../oracle/vec3.js';
 import { basisFamily, basisRegimes } from '../../bench/basis.js';
 import { normalFamily } from '../../bench/normal.js';
 import { mat4Family } from '../../bench/mat4.js';
@@ -13,10 +13,10 @@ import { quatFamily, interpError } from '../../bench/quat.js';
 import { aabbFamily, oneRayScene, readRayBoxInputs, slabOnData, slabUnpadded, slabWithPad } from '../../bench/aabb.js';
 import { AABB, intersectRay, intersectRayInverse, RAY_FAR_PAD } from '../../src/geometry/aabb.js';
 import { Ray } from '../../src/geometry/ray.js';
-import { grazingCases } from '../oracle/raybox.js';
+import { grazingCases } from '../../oracle/raybox.js';
 import { intersectRayBoxes } from '../../src/kernels/batch.js';
 import { obbFamily } from '../../bench/obb.js';
-import { slerpRef } from '../oracle/quat.js';
+import { slerpRef } from '../../oracle/quat.js';
 import { Errors, Rate, type Accuracy } from '../../bench/stats.js';
 import { chartRows, paretoFront } from '../../bench/chart.js';
 import { stabilityMarkdown, cell } from '../../bench/stability.js';
@@ -61,7 +61,7 @@ describe('error bookkeeping', () => {
 describe('accuracy numbers come from the oracles', () => {
   const basis = basisFamily.accuracy(OPTS);
 
-  it('the recorded basis errors equal a recomputation with test/oracle/vec3.ts', () => {
+  it('the recorded basis errors equal a recomputation with oracle/vec3.ts', () => {
     const regimes = basisRegimes(new Rng(OPTS.seed + 1), OPTS.n);
     for (const [regime, inputs] of regimes) {
       let worst = 0;

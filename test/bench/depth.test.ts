@@ -7,7 +7,7 @@
 import { describe, expect, it } from 'vitest';
 import { NEAR, FAR, depthConventions, depthFigure, depthFamily, ordered, resolution, storedDepth } from '../../bench/depth.js';
 import { lineChartSpec, renderSvg } from '../../bench/figure.js';
-import { ndcDepth64 } from '../oracle/camera.js';
+import { ndcDepth64 } from '../../oracle/camera.js';
 
 const conv = depthConventions();
 const byName = (s: string) => conv.find((c) => c.name.startsWith(s))!;

@@ -10,12 +10,12 @@ import * as mat4 from '../../src/core/mat4.js';
 import * as batch from '../../src/kernels/batch.js';
 import { F64, METHODS, NAIVE, RTE, SPLIT, distances, glRelativeToEye, largeWorldFamily, largeWorldFigure, pixelOf, pixelWant, plainSplit, scene } from '../../bench/largeworld.js';
 import { lineChartSpec, renderSvg } from '../../bench/figure.js';
-import { Rng } from '../oracle/rng.js';
-import { VIEWPORT, clipToPixel, exactDifference, pixel64, shaderTransform } from '../oracle/largeworld.js';
+import { Rng } from '../../oracle/rng.js';
+import { VIEWPORT, clipToPixel, exactDifference, pixel64, shaderTransform } from '../../oracle/largeworld.js';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { root } from '../../scripts/modules.js';
-import { ulpError } from '../oracle/ulp.js';
+import { ulpError } from '../../oracle/ulp.js';
 
 describe('large world family', () => {
   it('each scene has its point 0.4–1.6 m in front of the eye at the given distance, inside the viewport', () => {

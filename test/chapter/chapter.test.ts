@@ -1,6 +1,6 @@
 /**
  * The chapter module: each wrapper against the float64 oracle written from the chapter's formulas
- * (test/oracle/chapter.ts), and, where a core function exists, bit-equality with calling it directly.
+ * (oracle/chapter.ts), and, where a core function exists, bit-equality with calling it directly.
  */
 import { describe, expect, it } from 'vitest';
 import * as chapter from '../../src/chapter/chapter.js';
@@ -12,11 +12,11 @@ import * as ray from '../../src/geometry/ray.js';
 import * as aabb from '../../src/geometry/aabb.js';
 import * as obb from '../../src/geometry/obb.js';
 import * as normals from '../../src/geometry/meshnormals.js';
-import * as O from '../oracle/chapter.js';
-import { cross3, dot3, toNumber } from '../oracle/exact.js';
-import { Rng } from '../oracle/rng.js';
+import * as O from '../../oracle/chapter.js';
+import { cross3, dot3, toNumber } from '../../oracle/exact.js';
+import { Rng } from '../../oracle/rng.js';
 import { Worst, expectNoNaN } from '../oracle/assert.js';
-import { report } from '../oracle/report.js';
+import { report } from '../../oracle/report.js';
 
 const U = 2 ** -53; // double unit roundoff
 

@@ -1,11 +1,11 @@
 import { describe, expect, it } from 'vitest';
 import * as mat4 from '../../src/core/mat4.js';
-import { Rng } from '../oracle/rng.js';
+import { Rng } from '../../oracle/rng.js';
 import { Worst, expectNoNaN } from '../oracle/assert.js';
-import { report } from '../oracle/report.js';
-import { cameraFrame, ndcDepth64 } from '../oracle/camera.js';
-import { ulpErrorOfMagnitude } from '../oracle/ulp.js';
-import * as O from '../oracle/mat.js';
+import { report } from '../../oracle/report.js';
+import { cameraFrame, ndcDepth64 } from '../../oracle/camera.js';
+import { ulpErrorOfMagnitude } from '../../oracle/ulp.js';
+import * as O from '../../oracle/mat.js';
 
 /** NDC (x, y, depth) of eye-space point p under the column-major projection m, in double. */
 function project(m: ArrayLike<number>, p: number[]): number[] {

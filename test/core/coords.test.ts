@@ -1,11 +1,11 @@
 import { describe, expect, it } from 'vitest';
 import * as coords from '../../src/core/coords.js';
 import * as vec3 from '../../src/core/vec3.js';
-import { Rng } from '../oracle/rng.js';
+import { Rng } from '../../oracle/rng.js';
 import { Worst } from '../oracle/assert.js';
-import { report } from '../oracle/report.js';
-import { angleDiff, polarAngleOracle, polarOracle, sphericalOracle } from '../oracle/coords.js';
-import { logVec3 } from '../oracle/vec3.js';
+import { report } from '../../oracle/report.js';
+import { angleDiff, polarAngleOracle, polarOracle, sphericalOracle } from '../../oracle/coords.js';
+import { logVec3 } from '../../oracle/vec3.js';
 
 /** Components as plain numbers with −0 read as 0 (toEqual tells them apart). */
 const plain = (v: ArrayLike<number>) => Array.from(v, (x) => x + 0);

@@ -1,11 +1,11 @@
 import { describe, expect, it } from 'vitest';
 import * as mat3 from '../../src/core/mat3.js';
 import { Mat3 } from '../../src/core/mat3.js';
-import { Rng } from '../oracle/rng.js';
-import { ulpErrorOfMagnitude, ulpErrorPerComponent } from '../oracle/ulp.js';
+import { Rng } from '../../oracle/rng.js';
+import { ulpErrorOfMagnitude, ulpErrorPerComponent } from '../../oracle/ulp.js';
 import { expectNoNaN, Worst } from '../oracle/assert.js';
-import { report } from '../oracle/report.js';
-import * as O from '../oracle/mat.js';
+import { report } from '../../oracle/report.js';
+import * as O from '../../oracle/mat.js';
 
 const N = 10000;
 

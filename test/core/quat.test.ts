@@ -3,11 +3,11 @@ import * as quat from '../../src/core/quat.js';
 import { Quat } from '../../src/core/quat.js';
 import * as mat4 from '../../src/core/mat4.js';
 import type { EulerOrder } from '../../src/core/quat.js';
-import { Rng } from '../oracle/rng.js';
-import { ulpErrorOfMagnitude, ulpF32 } from '../oracle/ulp.js';
+import { Rng } from '../../oracle/rng.js';
+import { ulpErrorOfMagnitude, ulpF32 } from '../../oracle/ulp.js';
 import { expectNoNaN, Worst } from '../oracle/assert.js';
-import { report } from '../oracle/report.js';
-import * as O from '../oracle/quat.js';
+import { report } from '../../oracle/report.js';
+import * as O from '../../oracle/quat.js';
 
 // 10^4–10^5 oracle comparisons per test: allow for a busy machine
 vi.setConfig({ testTimeout: 30000 });

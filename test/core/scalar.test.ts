@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { approxEquals, checkNumbers, float32Up, toDegrees, toRadians } from '../../src/core/scalar.js';
-import { Rng } from '../oracle/rng.js';
+import { Rng } from '../../oracle/rng.js';
 
 describe('scalar', () => {
   it('checkNumbers accepts array-likes and iterables of n numbers and names the bad argument', () => {

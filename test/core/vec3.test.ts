@@ -1,11 +1,11 @@
 import { describe, expect, it } from 'vitest';
 import * as vec3 from '../../src/core/vec3.js';
 import { Vec3 } from '../../src/core/vec3.js';
-import { Rng } from '../oracle/rng.js';
-import { ulpError, ulpErrorOfMagnitude, ulpErrorPerComponent } from '../oracle/ulp.js';
+import { Rng } from '../../oracle/rng.js';
+import { ulpError, ulpErrorOfMagnitude, ulpErrorPerComponent } from '../../oracle/ulp.js';
 import { Worst, expectNoNaN } from '../oracle/assert.js';
-import { report } from '../oracle/report.js';
-import { splitError } from '../oracle/largeworld.js';
+import { report } from '../../oracle/report.js';
+import { splitError } from '../../oracle/largeworld.js';
 import {
   angleExact,
   angleKahan,
@@ -22,7 +22,7 @@ import {
   transformQuatExact,
   transformVectorExact,
   triangleNormalExact,
-} from '../oracle/vec3.js';
+} from '../../oracle/vec3.js';
 
 const F32_MAX = 3.4028234663852886e38;
 

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import * as vec4 from '../../src/core/vec4.js';
 import * as vec3 from '../../src/core/vec3.js';
-import { Rng } from '../oracle/rng.js';
+import { Rng } from '../../oracle/rng.js';
 import { expectNoNaN } from '../oracle/assert.js';
 
 describe('vec4', () => {

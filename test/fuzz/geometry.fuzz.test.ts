@@ -16,9 +16,9 @@ import * as normals from '../../src/geometry/meshnormals.js';
 import * as batch from '../../src/kernels/batch.js';
 import { AnimatedTransform } from '../../src/motion/animate.js';
 import * as chapter from '../../src/chapter/chapter.js';
-import { randomAffine, randomProjective } from '../oracle/box.js';
-import { checkContainment } from '../oracle/boxexact.js';
-import { Rng } from '../oracle/rng.js';
+import { randomAffine, randomProjective } from '../../oracle/box.js';
+import { checkContainment } from '../../oracle/boxexact.js';
+import { Rng } from '../../oracle/rng.js';
 
 const SEED = 0x5eed;
 const run = (p: fc.IPropertyWithHooks<any> | fc.IProperty<any>, numRuns = 300) => fc.assert(p, { seed: SEED, numRuns });

@@ -1,10 +1,10 @@
 import { describe, expect, it } from 'vitest';
 import * as aabb from '../../src/geometry/aabb.js';
-import { checkContainment, compareToScaled, tightestBox } from '../oracle/boxexact.js';
-import { randomProjective, tightBoxCases } from '../oracle/box.js';
-import { nextDownF32, nextUpF32 } from '../oracle/ulp.js';
-import { Rng } from '../oracle/rng.js';
-import { report } from '../oracle/report.js';
+import { checkContainment, compareToScaled, tightestBox } from '../../oracle/boxexact.js';
+import { randomProjective, tightBoxCases } from '../../oracle/box.js';
+import { nextDownF32, nextUpF32 } from '../../oracle/ulp.js';
+import { Rng } from '../../oracle/rng.js';
+import { report } from '../../oracle/report.js';
 
 interface BoxIn { min: ArrayLike<number>; max: ArrayLike<number> }
 

@@ -3,11 +3,11 @@ import * as mat4 from '../../src/core/mat4.js';
 import { Mat4 } from '../../src/core/mat4.js';
 import { Ray, fromCamera, fromNDC } from '../../src/geometry/ray.js';
 import type { DepthConvention } from '../../src/geometry/ray.js';
-import { Rng } from '../oracle/rng.js';
+import { Rng } from '../../oracle/rng.js';
 import { Worst, expectNoNaN } from '../oracle/assert.js';
-import { report } from '../oracle/report.js';
-import { angle64, inverse64, pickRay64, randomCamera, unproject64, type Camera64 } from '../oracle/camera.js';
-import { frustumPickRay64, randomFrustumCamera, randomNarrowOffAxisCamera, type FrustumCamera64 } from '../oracle/picking.js';
+import { report } from '../../oracle/report.js';
+import { angle64, inverse64, pickRay64, randomCamera, unproject64, type Camera64 } from '../../oracle/camera.js';
+import { frustumPickRay64, randomFrustumCamera, randomNarrowOffAxisCamera, type FrustumCamera64 } from '../../oracle/picking.js';
 
 type Kind = 'perspective' | 'perspective ∞' | 'ortho';
 const DEPTHS: DepthConvention[] = ['NO', 'ZO', 'reverseZ'];

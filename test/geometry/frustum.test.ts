@@ -4,10 +4,10 @@ import * as THREE from 'three';
 import * as fr from '../../src/geometry/frustum.js';
 import { Frustum } from '../../src/geometry/frustum.js';
 import { cullBoxes } from '../../src/kernels/batch.js';
-import { Rng } from '../oracle/rng.js';
-import { report } from '../oracle/report.js';
-import { adversarialBoxes, adversarialOBBs, adversarialSpheres, cullingScenes, type Placement, type Scene } from '../oracle/culling.js';
-import { boxSolid, distanceToVolume, exactVolume, meets, meetsBox, obbSolid, sphereSeparatedByPlane, type ExactVolume } from '../oracle/frustum.js';
+import { Rng } from '../../oracle/rng.js';
+import { report } from '../../oracle/report.js';
+import { adversarialBoxes, adversarialOBBs, adversarialSpheres, cullingScenes, type Placement, type Scene } from '../../oracle/culling.js';
+import { boxSolid, distanceToVolume, exactVolume, meets, meetsBox, obbSolid, sphereSeparatedByPlane, type ExactVolume } from '../../oracle/frustum.js';
 
 const BOXES = 20_000; // per scene (half grazing, half geometric); six scenes
 const SPHERES = 8_000;

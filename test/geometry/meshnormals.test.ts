@@ -2,12 +2,12 @@ import { describe, expect, it } from 'vitest';
 import * as THREE from 'three';
 import { triangleNormals, vertexNormals } from '../../src/geometry/meshnormals.js';
 import * as normals from '../../src/geometry/meshnormals.js';
-import { Rng } from '../oracle/rng.js';
+import { Rng } from '../../oracle/rng.js';
 import { Worst, expectNoNaN } from '../oracle/assert.js';
-import { report } from '../oracle/report.js';
+import { report } from '../../oracle/report.js';
 import {
   angleBetween, cube, exactTriangleCross, grid, norm, triangleNormals64, unit, uvSphere, vertexNormals64, type Mesh, type Vec,
-} from '../oracle/normals.js';
+} from '../../oracle/normals.js';
 
 const DEG = 180 / Math.PI;
 

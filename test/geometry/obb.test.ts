@@ -3,13 +3,13 @@ import * as THREE from 'three';
 import { OBB as ThreeOBB } from 'three/examples/jsm/math/OBB.js';
 import * as obb from '../../src/geometry/obb.js';
 import { OBB } from '../../src/geometry/obb.js';
-import { Rng } from '../oracle/rng.js';
+import { Rng } from '../../oracle/rng.js';
 import { Worst, expectNoNaN } from '../oracle/assert.js';
-import { report } from '../oracle/report.js';
+import { report } from '../../oracle/report.js';
 import {
   type Box, randomPair, beamPair, randomBox, satSeparation, pairScale, boxExcess, closestPointOracle, rayEntryOracle,
   fromBoxFrame, inverse3, det3, orthonormalAxes, randomRotation, rotationAxisAngle, multiply3, f32,
-} from '../oracle/obb.js';
+} from '../../oracle/obb.js';
 
 /** The documented margin of intersects: pairs closer than this (relative to pairScale) to touching may go either way. */
 const SAT_MARGIN = 1e-7;

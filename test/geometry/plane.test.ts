@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import * as THREE from 'three';
 import * as pl from '../../src/geometry/plane.js';
-import { Rng } from '../oracle/rng.js';
+import { Rng } from '../../oracle/rng.js';
 
 describe('plane', () => {
   it('fromPoints / fromPointNormal: unit normal, the points on the plane, agrees with three', () => {

@@ -2,11 +2,11 @@ import { describe, expect, it } from 'vitest';
 import * as ray from '../../src/geometry/ray.js';
 import { Ray, type PinholeCamera } from '../../src/geometry/ray.js';
 import { Vec3 } from '../../src/core/vec3.js';
-import { transformPoint64, randomAffine, randomProjective } from '../oracle/box.js';
-import { Rng } from '../oracle/rng.js';
+import { transformPoint64, randomAffine, randomProjective } from '../../oracle/box.js';
+import { Rng } from '../../oracle/rng.js';
 import { Worst, expectNoNaN } from '../oracle/assert.js';
-import { ulpErrorOfMagnitude } from '../oracle/ulp.js';
-import { report } from '../oracle/report.js';
+import { ulpErrorOfMagnitude } from '../../oracle/ulp.js';
+import { report } from '../../oracle/report.js';
 
 const arr = (v: ArrayLike<number>) => Array.from(v);
 

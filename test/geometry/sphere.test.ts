@@ -3,10 +3,10 @@ import { inspect } from 'node:util';
 import * as THREE from 'three';
 import * as sp from '../../src/geometry/sphere.js';
 import { Sphere } from '../../src/geometry/sphere.js';
-import { Rng } from '../oracle/rng.js';
-import { report } from '../oracle/report.js';
-import { minimalRadiusBrute, raySphereExact } from '../oracle/sphere.js';
-import { add, cmp, exact, mul, sub, ZERO } from '../oracle/exact.js';
+import { Rng } from '../../oracle/rng.js';
+import { report } from '../../oracle/report.js';
+import { minimalRadiusBrute, raySphereExact } from '../../oracle/sphere.js';
+import { add, cmp, exact, mul, sub, ZERO } from '../../oracle/exact.js';
 
 function cloud(rng: Rng, n: number, kind: number): Float32Array {
   const p = new Float32Array(3 * n);

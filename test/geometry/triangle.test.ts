@@ -3,11 +3,11 @@ import * as THREE from 'three';
 import * as tri from '../../src/geometry/triangle.js';
 import { intersectRayWith } from '../../src/geometry/watertight.js';
 import { Ray } from '../../src/geometry/ray.js';
-import { Rng } from '../oracle/rng.js';
+import { Rng } from '../../oracle/rng.js';
 import { Worst, expectNoNaN } from '../oracle/assert.js';
-import { exact, cross3, sub, mul, add, div, sign, cmp, toNumber, type Rational } from '../oracle/exact.js';
-import { aimedRays, distanceToTriangle64, exactDistanceToTriangle, exactLineTriangle, exactRayTriangle, triangleCases, triangleOf, TRIANGLE_REGIMES, watertightMeshes } from '../oracle/triangle.js';
-import { report } from '../oracle/report.js';
+import { exact, cross3, sub, mul, add, div, sign, cmp, toNumber, type Rational } from '../../oracle/exact.js';
+import { aimedRays, distanceToTriangle64, exactDistanceToTriangle, exactLineTriangle, exactRayTriangle, triangleCases, triangleOf, TRIANGLE_REGIMES, watertightMeshes } from '../../oracle/triangle.js';
+import { report } from '../../oracle/report.js';
 
 const ray = (o: number[], d: number[], tMax = Infinity) => ({ origin: o, direction: d, tMax });
 

@@ -2,8 +2,8 @@ import { describe, expect, it } from 'vitest';
 import { mat4 as glMat4 } from 'gl-matrix';
 import { mat4 as wMat4 } from 'wgpu-matrix';
 import * as mat4 from '../../src/core/mat4.js';
-import { Rng } from '../oracle/rng.js';
-import { report } from '../oracle/report.js';
+import { Rng } from '../../oracle/rng.js';
+import { report } from '../../oracle/report.js';
 
 const N = 20000;
 

@@ -3,10 +3,10 @@ import { mat3 as glMat3 } from 'gl-matrix';
 import { mat3 as wMat3 } from 'wgpu-matrix';
 import * as mat3 from '../../src/core/mat3.js';
 import * as mat4 from '../../src/core/mat4.js';
-import { Rng } from '../oracle/rng.js';
-import { ulpErrorOfMagnitude } from '../oracle/ulp.js';
+import { Rng } from '../../oracle/rng.js';
+import { ulpErrorOfMagnitude } from '../../oracle/ulp.js';
 import { expectNoNaN, Worst } from '../oracle/assert.js';
-import { report } from '../oracle/report.js';
+import { report } from '../../oracle/report.js';
 
 const N = 10000;
 

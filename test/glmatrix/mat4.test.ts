@@ -2,12 +2,12 @@ import { describe, expect, it } from 'vitest';
 import { mat4 as glMat4, quat as glQuat } from 'gl-matrix';
 import * as mat4 from '../../src/core/mat4.js';
 import type { EulerOrder } from '../../src/core/mat4.js';
-import { Rng } from '../oracle/rng.js';
-import { ulpErrorOfMagnitude } from '../oracle/ulp.js';
+import { Rng } from '../../oracle/rng.js';
+import { ulpErrorOfMagnitude } from '../../oracle/ulp.js';
 import { expectNoNaN, Worst } from '../oracle/assert.js';
-import { report } from '../oracle/report.js';
-import * as O from '../oracle/mat.js';
-import { structuredVectors } from '../oracle/vec3.js';
+import { report } from '../../oracle/report.js';
+import * as O from '../../oracle/mat.js';
+import { structuredVectors } from '../../oracle/vec3.js';
 
 const N = 10000;
 const ORDERS: EulerOrder[] = ['xyz', 'xzy', 'yxz', 'yzx', 'zxy', 'zyx'];

@@ -2,11 +2,11 @@ import { describe, expect, it, vi } from 'vitest';
 import { quat as glQuat, vec3 as glVec3 } from 'gl-matrix';
 import * as quat from '../../src/core/quat.js';
 import type { EulerOrder } from '../../src/core/quat.js';
-import { Rng } from '../oracle/rng.js';
-import { ulpErrorOfMagnitude, ulpF32 } from '../oracle/ulp.js';
+import { Rng } from '../../oracle/rng.js';
+import { ulpErrorOfMagnitude, ulpF32 } from '../../oracle/ulp.js';
 import { expectNoNaN, Worst } from '../oracle/assert.js';
-import { report } from '../oracle/report.js';
-import * as O from '../oracle/quat.js';
+import { report } from '../../oracle/report.js';
+import * as O from '../../oracle/quat.js';
 
 // 10^4–10^5 oracle comparisons per test: allow for a busy machine
 vi.setConfig({ testTimeout: 30000 });

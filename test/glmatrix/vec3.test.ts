@@ -7,11 +7,11 @@
 import { describe, expect, it } from 'vitest';
 import { mat3 as glMat3, mat4 as glMat4, vec3 as glVec3 } from 'gl-matrix';
 import * as vec3 from '../../src/core/vec3.js';
-import { Rng } from '../oracle/rng.js';
-import { ulpError, ulpErrorOfMagnitude, ulpF32 } from '../oracle/ulp.js';
+import { Rng } from '../../oracle/rng.js';
+import { ulpError, ulpErrorOfMagnitude, ulpF32 } from '../../oracle/ulp.js';
 import { Worst, expectNoNaN } from '../oracle/assert.js';
-import { report } from '../oracle/report.js';
-import { angleExact, homogeneousExact, logVec3, nearParallelPairs, standardPairs, structuredVectors, triangleNormalExact } from '../oracle/vec3.js';
+import { report } from '../../oracle/report.js';
+import { angleExact, homogeneousExact, logVec3, nearParallelPairs, standardPairs, structuredVectors, triangleNormalExact } from '../../oracle/vec3.js';
 
 type V = Float32Array;
 const PAIRS = standardPairs(101);

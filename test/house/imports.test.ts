@@ -16,6 +16,20 @@ const MAY_IMPORT: Record<string, readonly string[]> = {
   chapter: ['core', 'geometry', 'kernels', 'motion', 'chapter'],
 };
 
+/**
+ * The workshop around the library: top-level folder → the top-level folders its files may import.
+ * `oracle/` is written independently of the library, so it imports no other folder; nothing imports
+ * `test/`; `src/` is the library (its own layer rule is `MAY_IMPORT`).
+ */
+const WORKSHOP_MAY_IMPORT: Record<string, readonly string[]> = {
+  src: ['src'],
+  oracle: ['oracle'],
+  bench: ['src', 'oracle', 'bench'],
+  docs: ['src', 'oracle', 'bench', 'docs'],
+  scripts: ['src', 'oracle', 'bench', 'docs', 'scripts'],
+  test: ['src', 'oracle', 'bench', 'docs', 'scripts', 'test'],
+};
+
 /** The module specifiers a TypeScript source imports or re-exports (comments stripped first). */
 function importsOf(text: string): string[] {
   const code = text.replace(/\/\*[\s\S]*?\*\//g, '').replace(/(^|[^:'"`\\])\/\/.*$/gm, '$1');
@@ -80,14 +94,33 @@ function cycles(files: Map<string, string>): string[][] {
   return found;
 }
 
-function sources(): Map<string, string> {
-  const src = join(root, 'src');
+/** Every broken workshop rule (path relative to the repository → source text): a relative import into a folder not allowed. */
+function workshopViolations(files: Map<string, string>): string[] {
+  const bad: string[] = [];
+  for (const [file, text] of files) {
+    const top = file.split('/')[0];
+    const allowed = WORKSHOP_MAY_IMPORT[top];
+    if (!allowed) {
+      bad.push(`${file}: ${top}/ is not in WORKSHOP_MAY_IMPORT`);
+      continue;
+    }
+    for (const spec of importsOf(text)) {
+      if (!spec.startsWith('.')) continue;
+      const to = posix.normalize(posix.join(posix.dirname(file), spec)).split('/')[0];
+      if (!allowed.includes(to)) bad.push(`${file}: ${top}/ may not import ${to}/ (${spec})`);
+    }
+  }
+  return bad;
+}
+
+function sources(dir = 'src'): Map<string, string> {
+  const src = join(root, dir);
   const files = new Map<string, string>();
   const walk = (dir: string): void => {
     for (const e of readdirSync(dir, { withFileTypes: true })) {
       const p = join(dir, e.name);
       if (e.isDirectory()) walk(p);
-      else if (e.name.endsWith('.ts')) files.set(posix.join(...p.slice(src.length + 1).split(/[\\/]/)), readFileSync(p, 'utf8'));
+      else if (/\.m?ts$/.test(e.name) && !e.name.endsWith('.d.ts')) files.set(posix.join(...p.slice(src.length + 1).split(/[\\/]/)), readFileSync(p, 'utf8'));
     }
   };
   walk(src);
@@ -124,5 +157,27 @@ describe('the import graph of src/', () => {
       'geometry/r.ts: imports the package three (the library has no runtime dependency)',
     ]);
     expect(cycles(bad).map((c) => c.join(' → '))).toEqual(['core/a.ts → core/b.ts → core/a.ts']);
+  });
+});
+
+describe('the import graph of the workshop (oracle/, bench/, docs/, scripts/, test/)', () => {
+  const files = new Map<string, string>();
+  for (const dir of Object.keys(WORKSHOP_MAY_IMPORT)) for (const [f, text] of sources(dir)) files.set(`${dir}/${f}`, text);
+
+  it('each folder imports only the folders WORKSHOP_MAY_IMPORT allows: the oracles nothing of src, nothing imports test/', () => {
+    expect(files.size).toBeGreaterThan(100);
+    expect(workshopViolations(files)).toEqual([]);
+  });
+
+  it('has no import cycle', () => {
+    expect(cycles(files)).toEqual([]);
+  });
+
+  it('catches what it forbids: an oracle importing src, bench importing test', () => {
+    const bad = new Map<string, string>([
+      ['oracle/a.ts', "import { dot } from '../src/core/vec3.js';"],
+      ['bench/b.ts', "import { c } from '../test/oracle/assert.js';\nimport { d } from '../oracle/a.js';"],
+    ]);
+    expect(workshopViolations(bad)).toEqual(['oracle/a.ts: oracle/ may not import src/ (../src/core/vec3.js)', 'bench/b.ts: bench/ may not import test/ (../test/oracle/assert.js)']);
   });
 });

@@ -3,11 +3,11 @@ import * as batch from '../../src/kernels/batch.js';
 import * as vec3 from '../../src/core/vec3.js';
 import * as aabb from '../../src/geometry/aabb.js';
 import { AABB } from '../../src/geometry/aabb.js';
-import { randomAffine, randomProjective, perspective64, tightBoxCases } from '../oracle/box.js';
-import { grazingCases, randomBox } from '../oracle/raybox.js';
-import { Rng } from '../oracle/rng.js';
+import { randomAffine, randomProjective, perspective64, tightBoxCases } from '../../oracle/box.js';
+import { grazingCases, randomBox } from '../../oracle/raybox.js';
+import { Rng } from '../../oracle/rng.js';
 import { Frustum, intersectsAABB } from '../../src/geometry/frustum.js';
-import { adversarialBoxes, cullingScenes } from '../oracle/culling.js';
+import { adversarialBoxes, cullingScenes } from '../../oracle/culling.js';
 
 const cullBoxes = batch.cullBoxes;
 

@@ -1,9 +1,9 @@
 import { describe, expect, it } from 'vitest';
 import * as batch from '../../src/kernels/batch.js';
 import * as tri from '../../src/geometry/triangle.js';
-import { Rng } from '../oracle/rng.js';
-import { icosphere, farGrid, aimedRays, subdividedCube } from '../oracle/triangle.js';
-import type { Mesh } from '../oracle/normals.js';
+import { Rng } from '../../oracle/rng.js';
+import { icosphere, farGrid, aimedRays, subdividedCube } from '../../oracle/triangle.js';
+import type { Mesh } from '../../oracle/normals.js';
 
 interface R { origin: ArrayLike<number>; direction: ArrayLike<number>; tMax: number }
 

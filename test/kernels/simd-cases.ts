@@ -5,9 +5,9 @@
  * direction components, NaN parts and every tMax regime, and `agreement`, the whole check as one
  * function returning what failed.
  */
-import { perspective64, randomAffine, randomProjective } from '../oracle/box.js';
-import { grazingCases, randomBox } from '../oracle/raybox.js';
-import { Rng } from '../oracle/rng.js';
+import { perspective64, randomAffine, randomProjective } from '../../oracle/box.js';
+import { grazingCases, randomBox } from '../../oracle/raybox.js';
+import { Rng } from '../../oracle/rng.js';
 
 type Matrix = ArrayLike<number>;
 export interface TestRay { origin: ArrayLike<number>; direction: ArrayLike<number>; tMax: number }

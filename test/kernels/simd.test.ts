@@ -4,12 +4,12 @@ import * as batch from '../../src/kernels/batch.js';
 import * as simd from '../../src/kernels/simd.js';
 import { simdSwitch } from '../../src/kernels/simd-switch.js';
 import { MODULE, generatedModule } from '../../scripts/wasm.js';
-import { randomAffine, tightBoxCases } from '../oracle/box.js';
-import { grazingCases } from '../oracle/raybox.js';
-import { Rng } from '../oracle/rng.js';
+import { randomAffine, tightBoxCases } from '../../oracle/box.js';
+import { grazingCases } from '../../oracle/raybox.js';
+import { Rng } from '../../oracle/rng.js';
 import { adversarialBoxes, adversarialRays, agreement, firstDifference, frustums, matrices, pointsLike } from './simd-cases.js';
 import * as frustum from '../../src/geometry/frustum.js';
-import { adversarialBoxes as boxesAtFrustum, cullingScenes } from '../oracle/culling.js';
+import { adversarialBoxes as boxesAtFrustum, cullingScenes } from '../../oracle/culling.js';
 
 const TRANSFORMS = ['transformPoints', 'transformVectors', 'transformNormals', 'transformBoxes'] as const;
 type Transform = (typeof TRANSFORMS)[number];

@@ -3,14 +3,14 @@ import { inspect } from 'node:util';
 import { mat4 as glMat4, quat as glQuat, vec3 as glVec3 } from 'gl-matrix';
 import { AnimatedTransform } from '../../src/motion/animate.js';
 import { AABB, transform as transformBox } from '../../src/geometry/aabb.js';
-import { Rng } from '../oracle/rng.js';
+import { Rng } from '../../oracle/rng.js';
 import { Worst, expectNoNaN } from '../oracle/assert.js';
-import { ulpF32 } from '../oracle/ulp.js';
-import { report } from '../oracle/report.js';
+import { ulpF32 } from '../../oracle/ulp.js';
+import { report } from '../../oracle/report.js';
 import {
   axisAngle, boxOfMoved, composeTRS, corners, decompose64, det3x3, matrixAt, obbCorners, qmul, quatToMat3, rotationAngle64,
   sweptBox64, unionOfKeyBoxes, type Box, type Q4, type TRS, type V3,
-} from '../oracle/animate.js';
+} from '../../oracle/animate.js';
 
 interface Case {
   k0: Float32Array;

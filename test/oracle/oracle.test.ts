@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { exact, toNumber, add, mul, dot3, cross3, det, cmp } from './exact.js';
-import { ulpF32, ulpError } from './ulp.js';
-import { Rng } from './rng.js';
+import { exact, toNumber, add, mul, dot3, cross3, det, cmp } from '../../oracle/exact.js';
+import { ulpF32, ulpError } from '../../oracle/ulp.js';
+import { Rng } from '../../oracle/rng.js';
 
 describe('oracle tools', () => {
   it('exact() round-trips every double it is given', () => {

@@ -7,12 +7,12 @@ import { describe, expect, it } from 'vitest';
 import { mat4 as glMat4 } from 'gl-matrix';
 import * as mat4 from '../../src/core/mat4.js';
 import * as mat3 from '../../src/core/mat3.js';
-import { conditionVersus } from '../oracle/condition.js';
+import { conditionVersus } from '../../oracle/condition.js';
 import type { EulerOrder } from '../../src/core/mat4.js';
-import { Rng } from '../oracle/rng.js';
+import { Rng } from '../../oracle/rng.js';
 import { expectNoNaN, Worst } from '../oracle/assert.js';
-import { report } from '../oracle/report.js';
-import * as O from '../oracle/mat.js';
+import { report } from '../../oracle/report.js';
+import * as O from '../../oracle/mat.js';
 import { GL_MATRIX } from '../glmatrix/peers.js';
 
 const U = 2 ** -24;

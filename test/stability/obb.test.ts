@@ -6,9 +6,9 @@ import { describe, expect, it } from 'vitest';
 import * as THREE from 'three';
 import { OBB as ThreeOBB } from 'three/examples/jsm/math/OBB.js';
 import * as obb from '../../src/geometry/obb.js';
-import { Rng } from '../oracle/rng.js';
-import { report } from '../oracle/report.js';
-import { type Box, type Pair, beamPair, nearlyParallelPair, pairScale, boxExcess, fromBoxFrame, rotationAxisAngle, f32, ericsonSat } from '../oracle/obb.js';
+import { Rng } from '../../oracle/rng.js';
+import { report } from '../../oracle/report.js';
+import { type Box, type Pair, beamPair, nearlyParallelPair, pairScale, boxExcess, fromBoxFrame, rotationAxisAngle, f32, ericsonSat } from '../../oracle/obb.js';
 
 /** intersects' documented margin, relative to pairScale. */
 const SAT_MARGIN = 1e-7;

@@ -3,10 +3,10 @@ import * as THREE from 'three';
 import { intersectRay, intersectRayInverse, RAY_FAR_PAD } from '../../src/geometry/aabb.js';
 import { inverseDirection } from '../../src/geometry/ray.js';
 import { intersectRayBoxes } from '../../src/kernels/batch.js';
-import { exactRayBox, grazingCases, type GrazingCase, type ExactRayBox } from '../oracle/raybox.js';
-import { Rng } from '../oracle/rng.js';
+import { exactRayBox, grazingCases, type GrazingCase, type ExactRayBox } from '../../oracle/raybox.js';
+import { Rng } from '../../oracle/rng.js';
 import { Worst } from '../oracle/assert.js';
-import { report } from '../oracle/report.js';
+import { report } from '../../oracle/report.js';
 // the slab test with the pad as a parameter (keep in sync with intersectRay; test/bench/bench.test.ts checks it)
 import { slabWithPad as slabTestWithPad } from '../../bench/aabb.js';
 import { THREE_JS } from '../glmatrix/peers.js';

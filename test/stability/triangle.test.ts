@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { aimedRays, exactMeetsAround, watertightMeshes } from '../oracle/triangle.js';
+import { aimedRays, exactMeetsAround, watertightMeshes } from '../../oracle/triangle.js';
 import { countLeaks, TRIANGLE_METHODS } from '../../bench/triangle.js';
-import { report } from '../oracle/report.js';
+import { report } from '../../oracle/report.js';
 
 // Rays per mesh here; the benchmark's stability report (bench/triangle.ts) runs 2·10^4 per regime
 // (1.2·10^5 over the three meshes) in a full run.

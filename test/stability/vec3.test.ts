@@ -7,10 +7,10 @@ import { describe, expect, it } from 'vitest';
 import * as vec3 from '../../src/core/vec3.js';
 import * as mat3 from '../../src/core/mat3.js';
 import * as mat4 from '../../src/core/mat4.js';
-import { Rng } from '../oracle/rng.js';
-import { ulpErrorOfMagnitude, ulpErrorPerComponent } from '../oracle/ulp.js';
+import { Rng } from '../../oracle/rng.js';
+import { ulpErrorOfMagnitude, ulpErrorPerComponent } from '../../oracle/ulp.js';
 import { Worst, expectNoNaN } from '../oracle/assert.js';
-import { report } from '../oracle/report.js';
+import { report } from '../../oracle/report.js';
 import {
   angleExact,
   directionError,
@@ -20,7 +20,7 @@ import {
   orthonormalityError,
   transformNormalOracle,
   triangleNormalExact,
-} from '../oracle/vec3.js';
+} from '../../oracle/vec3.js';
 
 const f = Math.fround;
 
