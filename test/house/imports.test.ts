@@ -178,6 +178,9 @@ describe('the import graph of the workshop (oracle/, bench/, docs/, scripts/, te
       ['oracle/a.ts', "import { dot } from '../src/core/vec3.js';"],
       ['bench/b.ts', "import { c } from '../test/oracle/assert.js';\nimport { d } from '../oracle/a.js';"],
     ]);
-    expect(workshopViolations(bad)).toEqual(['oracle/a.ts: oracle/ may not import src/ (../src/core/vec3.js)', 'bench/b.ts: bench/ may not import test/ (../test/oracle/assert.js)']);
+    expect(workshopViolations(bad)).toEqual([
+      'oracle/a.ts: oracle/ may not import src/ (../src/core/vec3.js)',
+      'bench/b.ts: bench/ may not import test/ (../test/oracle/assert.js)',
+    ]);
   });
 });
