@@ -19,6 +19,7 @@ export { OBB } from './geometry/obb.js';
 export { Sphere } from './geometry/sphere.js';
 export { Frustum } from './geometry/frustum.js';
 export { AnimatedTransform } from './motion/animate.js';
+export { MeshBVH, BoxBVH } from './accel/bvh.js';
 
 export type { NumArray, ReadonlyNumArray } from './core/scalar.js';
 export type { DepthConvention } from './core/mat4.js';
@@ -30,6 +31,7 @@ export type { OBBLike, MutableOBBLike } from './geometry/obb.js';
 export type { SphereLike, MutableSphereLike, SphereJSON } from './geometry/sphere.js';
 export type { FrustumLike, MutableFrustumLike, FrustumJSON } from './geometry/frustum.js';
 export type { SimdArena } from './kernels/simd.js';
+export type { BVHOptions, BVHData } from './accel/bvh.js';
 export { EPSILON, approxEquals, toRadians, toDegrees } from './core/scalar.js';
 
 export * as vec3 from './core/vec3.js';
@@ -49,4 +51,5 @@ export * as frustum from './geometry/frustum.js';
 export * as animate from './motion/animate.js';
 export * as batch from './kernels/batch.js';
 export * as simd from './kernels/simd.js';
+export * as bvh from './accel/bvh.js';
 export * as chapter from './chapter/chapter.js';

@@ -13,7 +13,8 @@ const MAY_IMPORT: Record<string, readonly string[]> = {
   geometry: ['core', 'geometry'],
   kernels: ['core', 'geometry', 'kernels'],
   motion: ['core', 'geometry', 'motion'],
-  chapter: ['core', 'geometry', 'kernels', 'motion', 'chapter'],
+  accel: ['core', 'geometry', 'kernels', 'accel'],
+  chapter: ['core', 'geometry', 'kernels', 'motion', 'accel', 'chapter'],
 };
 
 /** The module specifiers a TypeScript source imports or re-exports (comments stripped first). */

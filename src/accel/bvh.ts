@@ -1,0 +1,972 @@
+/**
+ * Bounding volume hierarchies over a triangle mesh ({@link MeshBVH}) or packed boxes
+ * ({@link BoxBVH}): the questions of the linear `batch` kernels (nearest hit, any hit, boxes along a
+ * ray, frustum culling, closest point) with the same answers, bit for bit, in sublinear time.
+ *
+ * Build: binned SAH (the default) or a centre split, both on float32 centroids; leaves of at most
+ * `maxLeafSize` primitives. The tree is plain typed arrays: `nodes` (a `Float32Array`, 8 floats =
+ * 32 bytes a node: the box `minx miny minz maxx maxy maxz`, then two uint32 read through the same
+ * buffer: an inner node's right child and split axis, a leaf's first entry of `order` and
+ * `0x80000000 | count`), depth first with the left child next to its parent, and `order` (a
+ * `Uint32Array` of primitive indices in leaf order). The caller's arrays are referenced, never
+ * written or copied. Node bounds are rounded outward to float32, so a node contains its
+ * primitives exactly.
+ *
+ * Exactness: the traversal's box test is the padded, NaN-safe slab test of
+ * `batch.intersectRayBoxes`, run on node boxes grown by a margin far above the rounding of the
+ * triangle test's shear (2⁻³⁶ of the scene's extent seen from the origin), so a triangle that
+ * `triangle.intersectRay` hits is never pruned; leaves call `triangle.intersectRay` itself. Rays
+ * outside the conditions of that argument (a NaN, a zero, tiny or huge direction, `tMax` below 0)
+ * take the linear loop, which is the definition of the answer.
+ */
+import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
+import { checkCount } from '../core/scalar.js';
+import type { RayLike } from '../geometry/ray.js';
+import type { FrustumLike } from '../geometry/frustum.js';
+import { intersectsAABB } from '../geometry/frustum.js';
+import { intersectRay as rayBox } from '../geometry/aabb.js';
+import { closestPoint as triangleClosestPoint, intersectRay as rayTriangle } from '../geometry/triangle.js';
+
+/** Build options: `strategy` (`'sah'`, the default, or `'center'`) and `maxLeafSize` (default 4). */
+export interface BVHOptions {
+  strategy?: 'sah' | 'center';
+  maxLeafSize?: number;
+}
+
+/** The plain data of a tree (what `structuredClone` or `postMessage` carries): see {@link fromData}. */
+export interface BVHData {
+  kind: 'mesh' | 'boxes';
+  nodes: Float32Array;
+  order: Uint32Array;
+  count: number;
+  depth: number;
+  positions?: ReadonlyNumArray;
+  indices?: ReadonlyNumArray | null;
+  boxes?: ReadonlyNumArray;
+}
+
+const LEAF = 0x80000000;
+// The traversal margin, relative to the scene's extent seen from the query point (see the header).
+const MARGIN = 2 ** -36;
+const MARGIN_FLOOR = 1e-300;
+// Beyond these direction sizes the triangle test's shear is no longer within a few ulps: linear loop.
+const D_SMALL = 2 ** -500, D_LARGE = 2 ** 500;
+
+// --- Outward rounding to float32 -------------------------------------------------------------
+
+const F32 = /*@__PURE__*/ new Float32Array(1);
+const I32 = /*@__PURE__*/ new Int32Array(F32.buffer);
+
+/** The largest float32 ≤ x (x finite or infinite, not NaN). */
+function down32(x: number): number {
+  const f = Math.fround(x);
+  if (f <= x) return f;
+  F32[0] = f;
+  if (f === 0) I32[0] = -2147483647; // below +0 and −0: −(smallest subnormal)
+  else I32[0] += f > 0 ? -1 : 1;
+  return F32[0];
+}
+
+/** The smallest float32 ≥ x. */
+function up32(x: number): number {
+  const f = Math.fround(x);
+  if (f >= x) return f;
+  F32[0] = f;
+  if (f === 0) I32[0] = 1;
+  else I32[0] += f > 0 ? 1 : -1;
+  return F32[0];
+}
+
+// --- The trees --------------------------------------------------------------------------------
+
+/** A hierarchy over the triangles of an indexed mesh ({@link fromTriangles}). */
+export class MeshBVH {
+  readonly kind = 'mesh' as const;
+  /** 8 floats a node (see the module header). */
+  nodes: Float32Array;
+  /** Triangle indices in leaf order. */
+  order: Uint32Array;
+  /** Number of triangles. */
+  count: number;
+  /** Levels below the root (the traversal stack's size). */
+  depth: number;
+  /** The caller's vertex positions (referenced, never written). */
+  positions: ReadonlyNumArray;
+  /** The caller's triangle indices, or null for consecutive vertex triples. */
+  indices: ReadonlyNumArray | null;
+  constructor(nodes: Float32Array, order: Uint32Array, count: number, depth: number, positions: ReadonlyNumArray, indices: ReadonlyNumArray | null) {
+    this.nodes = nodes; this.order = order; this.count = count; this.depth = depth;
+    this.positions = positions; this.indices = indices;
+  }
+}
+
+/** A hierarchy over packed boxes ({@link fromBoxes}). */
+export class BoxBVH {
+  readonly kind = 'boxes' as const;
+  /** 8 floats a node (see the module header). */
+  nodes: Float32Array;
+  /** Box indices in leaf order. */
+  order: Uint32Array;
+  /** Number of boxes. */
+  count: number;
+  /** Levels below the root. */
+  depth: number;
+  /** The caller's boxes, six numbers each (referenced, never written). */
+  boxes: ReadonlyNumArray;
+  constructor(nodes: Float32Array, order: Uint32Array, count: number, depth: number, boxes: ReadonlyNumArray) {
+    this.nodes = nodes; this.order = order; this.count = count; this.depth = depth; this.boxes = boxes;
+  }
+}
+
+function uintView(nodes: Float32Array): Uint32Array {
+  return new Uint32Array(nodes.buffer, nodes.byteOffset, nodes.length);
+}
+
+// One uint32 view per node array, made once (a WeakMap lookup per query, no allocation).
+const VIEWS = /*@__PURE__*/ new WeakMap<Float32Array, Uint32Array>();
+function infoOf(nodes: Float32Array): Uint32Array {
+  let u = VIEWS.get(nodes);
+  if (u === undefined) { u = uintView(nodes); VIEWS.set(nodes, u); }
+  return u;
+}
+
+// --- Validation ---------------------------------------------------------------------------------
+
+function checkArray(where: string, name: string, value: unknown): ArrayLike<unknown> {
+  if (value === null || typeof value !== 'object' || typeof (value as ArrayLike<unknown>).length !== 'number') {
+    throw new TypeError(`${where}: ${name} must be an array-like of numbers, got ${value === null ? 'null' : typeof value}`);
+  }
+  return value as ArrayLike<unknown>;
+}
+
+function checkFinite(where: string, name: string, a: ArrayLike<unknown>, n: number): void {
+  const typed = ArrayBuffer.isView(a);
+  for (let i = 0; i < n; i++) {
+    const v = a[i];
+    if (!typed && typeof v !== 'number') throw new TypeError(`${where}: ${name}[${i}] must be a number, got ${typeof v}`);
+    if (!Number.isFinite(v as number)) throw new RangeError(`${where}: ${name}[${i}] must be finite, got ${String(v)}`);
+  }
+}
+
+function checkOptions(where: string, options: BVHOptions | undefined): { sah: boolean; leaf: number } {
+  if (options === undefined) return { sah: true, leaf: 4 };
+  if (options === null || typeof options !== 'object') throw new TypeError(`${where}: options must be an object, got ${options === null ? 'null' : typeof options}`);
+  const s = options.strategy;
+  if (s !== undefined && s !== 'sah' && s !== 'center') throw new RangeError(`${where}: options.strategy must be 'sah' or 'center', got ${String(s)}`);
+  const m = options.maxLeafSize;
+  if (m !== undefined && (typeof m !== 'number' || !Number.isInteger(m) || m < 1 || m > 0x7fffffff)) {
+    throw new RangeError(`${where}: options.maxLeafSize must be a positive integer, got ${String(m)}`);
+  }
+  return { sah: s !== 'center', leaf: m ?? 4 };
+}
+
+// --- Build ----------------------------------------------------------------------------------------
+
+const BINS = 16;
+
+interface Build {
+  boxes: Float32Array; // per primitive, outward-rounded float32 bounds
+  cent: Float32Array; // per primitive, float32 centroid
+  order: Uint32Array;
+  nodes: Float32Array;
+  info: Uint32Array;
+  used: number;
+  depth: number;
+  sah: boolean;
+  leaf: number;
+}
+
+// scratch of the binned SAH: per bin count and bounds, prefix areas
+const BIN_N = /*@__PURE__*/ new Float64Array(BINS);
+const BIN_B = /*@__PURE__*/ new Float64Array(6 * BINS);
+const RIGHT_A = /*@__PURE__*/ new Float64Array(BINS);
+const RIGHT_N = /*@__PURE__*/ new Float64Array(BINS);
+
+function halfArea(x0: number, y0: number, z0: number, x1: number, y1: number, z1: number): number {
+  const dx = x1 - x0, dy = y1 - y0, dz = z1 - z0;
+  return dx * dy + dy * dz + dz * dx;
+}
+
+function buildTree(B: Build, count: number): void {
+  // the node array holds at most 2·count − 1 nodes
+  buildNode(B, 0, count, 0);
+}
+
+function buildNode(B: Build, start: number, end: number, level: number): number {
+  const node = B.used++;
+  const f = B.nodes, u = B.info, bx = B.boxes, c = B.cent, order = B.order;
+  if (level > B.depth) B.depth = level;
+  // bounds of the primitives and of their centroids
+  let x0 = Infinity, y0 = Infinity, z0 = Infinity, x1 = -Infinity, y1 = -Infinity, z1 = -Infinity;
+  let cx0 = Infinity, cy0 = Infinity, cz0 = Infinity, cx1 = -Infinity, cy1 = -Infinity, cz1 = -Infinity;
+  for (let k = start; k < end; k++) {
+    const p = order[k], b = 6 * p, q = 3 * p;
+    if (bx[b] < x0) x0 = bx[b];
+    if (bx[b + 1] < y0) y0 = bx[b + 1];
+    if (bx[b + 2] < z0) z0 = bx[b + 2];
+    if (bx[b + 3] > x1) x1 = bx[b + 3];
+    if (bx[b + 4] > y1) y1 = bx[b + 4];
+    if (bx[b + 5] > z1) z1 = bx[b + 5];
+    const px = c[q], py = c[q + 1], pz = c[q + 2];
+    if (px < cx0) cx0 = px;
+    if (px > cx1) cx1 = px;
+    if (py < cy0) cy0 = py;
+    if (py > cy1) cy1 = py;
+    if (pz < cz0) cz0 = pz;
+    if (pz > cz1) cz1 = pz;
+  }
+  const o = 8 * node;
+  f[o] = x0; f[o + 1] = y0; f[o + 2] = z0; f[o + 3] = x1; f[o + 4] = y1; f[o + 5] = z1;
+  const n = end - start;
+  const ex = cx1 - cx0, ey = cy1 - cy0, ez = cz1 - cz0;
+  let axis = -1, split = 0;
+  if (n > 1 && (ex > 0 || ey > 0 || ez > 0)) {
+    if (B.sah) {
+      // binned SAH over the three axes (Wald 2007): cost = A_l·N_l + A_r·N_r, against the leaf's A·N
+      let bestCost = n <= B.leaf ? halfArea(x0, y0, z0, x1, y1, z1) * (n - 1) : Infinity;
+      for (let a = 0; a < 3; a++) {
+        const lo = a === 0 ? cx0 : a === 1 ? cy0 : cz0, ext = a === 0 ? ex : a === 1 ? ey : ez;
+        if (!(ext > 0)) continue;
+        const scale = BINS / ext;
+        BIN_N.fill(0);
+        for (let i = 0; i < BINS; i++) {
+          BIN_B[6 * i] = Infinity; BIN_B[6 * i + 1] = Infinity; BIN_B[6 * i + 2] = Infinity;
+          BIN_B[6 * i + 3] = -Infinity; BIN_B[6 * i + 4] = -Infinity; BIN_B[6 * i + 5] = -Infinity;
+        }
+        for (let k = start; k < end; k++) {
+          const p = order[k];
+          let i = ((c[3 * p + a] - lo) * scale) | 0;
+          if (i >= BINS) i = BINS - 1;
+          BIN_N[i]++;
+          const b = 6 * p, g = 6 * i;
+          if (bx[b] < BIN_B[g]) BIN_B[g] = bx[b];
+          if (bx[b + 1] < BIN_B[g + 1]) BIN_B[g + 1] = bx[b + 1];
+          if (bx[b + 2] < BIN_B[g + 2]) BIN_B[g + 2] = bx[b + 2];
+          if (bx[b + 3] > BIN_B[g + 3]) BIN_B[g + 3] = bx[b + 3];
+          if (bx[b + 4] > BIN_B[g + 4]) BIN_B[g + 4] = bx[b + 4];
+          if (bx[b + 5] > BIN_B[g + 5]) BIN_B[g + 5] = bx[b + 5];
+        }
+        // sweep from the right: area and count of bins i.. BINS−1
+        let rx0 = Infinity, ry0 = Infinity, rz0 = Infinity, rx1 = -Infinity, ry1 = -Infinity, rz1 = -Infinity, rn = 0;
+        for (let i = BINS - 1; i > 0; i--) {
+          const g = 6 * i;
+          if (BIN_B[g] < rx0) rx0 = BIN_B[g];
+          if (BIN_B[g + 1] < ry0) ry0 = BIN_B[g + 1];
+          if (BIN_B[g + 2] < rz0) rz0 = BIN_B[g + 2];
+          if (BIN_B[g + 3] > rx1) rx1 = BIN_B[g + 3];
+          if (BIN_B[g + 4] > ry1) ry1 = BIN_B[g + 4];
+          if (BIN_B[g + 5] > rz1) rz1 = BIN_B[g + 5];
+          rn += BIN_N[i];
+          RIGHT_N[i] = rn;
+          RIGHT_A[i] = rn > 0 ? halfArea(rx0, ry0, rz0, rx1, ry1, rz1) : 0;
+        }
+        let lx0 = Infinity, ly0 = Infinity, lz0 = Infinity, lx1 = -Infinity, ly1 = -Infinity, lz1 = -Infinity, ln = 0;
+        for (let i = 0; i < BINS - 1; i++) {
+          const g = 6 * i;
+          if (BIN_B[g] < lx0) lx0 = BIN_B[g];
+          if (BIN_B[g + 1] < ly0) ly0 = BIN_B[g + 1];
+          if (BIN_B[g + 2] < lz0) lz0 = BIN_B[g + 2];
+          if (BIN_B[g + 3] > lx1) lx1 = BIN_B[g + 3];
+          if (BIN_B[g + 4] > ly1) ly1 = BIN_B[g + 4];
+          if (BIN_B[g + 5] > lz1) lz1 = BIN_B[g + 5];
+          ln += BIN_N[i];
+          if (ln === 0 || ln === n) continue;
+          const cost = halfArea(lx0, ly0, lz0, lx1, ly1, lz1) * ln + RIGHT_A[i + 1] * RIGHT_N[i + 1];
+          if (cost < bestCost) { bestCost = cost; axis = a; split = i + 1; }
+        }
+      }
+      if (axis >= 0) {
+        const lo = axis === 0 ? cx0 : axis === 1 ? cy0 : cz0, ext = axis === 0 ? ex : axis === 1 ? ey : ez;
+        const scale = BINS / ext;
+        split = partition(order, c, axis, start, end, (k) => {
+          let i = ((k - lo) * scale) | 0;
+          if (i >= BINS) i = BINS - 1;
+          return i < split;
+        });
+      }
+    } else if (n > B.leaf) {
+      // centre split: the middle of the longest centroid extent
+      axis = ex >= ey ? (ex >= ez ? 0 : 2) : ey >= ez ? 1 : 2;
+      const mid = axis === 0 ? cx0 + ex / 2 : axis === 1 ? cy0 + ey / 2 : cz0 + ez / 2;
+      split = partition(order, c, axis, start, end, (k) => k < mid);
+    }
+  }
+  if (axis < 0 && n > B.leaf) {
+    // equal centroids (or no split that separates them): halve the range
+    axis = 0; split = start + (n >> 1);
+  }
+  if (axis < 0 || split <= start || split >= end) {
+    if (axis >= 0 && n > B.leaf) { split = start + (n >> 1); } else {
+      u[o + 6] = start; u[o + 7] = (LEAF | n) >>> 0;
+      return node;
+    }
+  }
+  buildNode(B, start, split, level + 1);
+  u[o + 6] = buildNode(B, split, end, level + 1);
+  u[o + 7] = axis;
+  return node;
+}
+
+/** Reorders order[start, end) so entries whose centroid coordinate passes `left` come first; returns the split. */
+function partition(order: Uint32Array, c: Float32Array, axis: number, start: number, end: number, left: (x: number) => boolean): number {
+  let i = start, j = end - 1;
+  while (i <= j) {
+    if (left(c[3 * order[i] + axis])) i++;
+    else { const t = order[i]; order[i] = order[j]; order[j] = t; j--; }
+  }
+  return i;
+}
+
+function finish(B: Build): { nodes: Float32Array; depth: number } {
+  return { nodes: B.nodes.slice(0, 8 * B.used), depth: B.depth };
+}
+
+function newBuild(count: number, sah: boolean, leaf: number): Build {
+  const nodes = new Float32Array(8 * Math.max(1, 2 * count - 1));
+  const order = new Uint32Array(count);
+  for (let i = 0; i < count; i++) order[i] = i;
+  return { boxes: new Float32Array(6 * count), cent: new Float32Array(3 * count), order, nodes, info: uintView(nodes), used: 0, depth: 0, sah, leaf };
+}
+
+/** The outward-rounded float32 box of triangle `i` into `out` at `6 · j`. */
+function triangleBox(out: Float32Array, j: number, P: ReadonlyNumArray, ia: number, ib: number, ic: number): void {
+  let x0 = P[ia], x1 = x0, y0 = P[ia + 1], y1 = y0, z0 = P[ia + 2], z1 = z0;
+  let v = P[ib];
+  if (v < x0) x0 = v; if (v > x1) x1 = v;
+  v = P[ib + 1]; if (v < y0) y0 = v; if (v > y1) y1 = v;
+  v = P[ib + 2]; if (v < z0) z0 = v; if (v > z1) z1 = v;
+  v = P[ic]; if (v < x0) x0 = v; if (v > x1) x1 = v;
+  v = P[ic + 1]; if (v < y0) y0 = v; if (v > y1) y1 = v;
+  v = P[ic + 2]; if (v < z0) z0 = v; if (v > z1) z1 = v;
+  const o = 6 * j;
+  out[o] = down32(x0); out[o + 1] = down32(y0); out[o + 2] = down32(z0);
+  out[o + 3] = up32(x1); out[o + 4] = up32(y1); out[o + 5] = up32(z1);
+}
+
+function centroids(B: Build, count: number): void {
+  const bx = B.boxes, c = B.cent;
+  for (let i = 0; i < count; i++) {
+    const o = 6 * i;
+    c[3 * i] = (bx[o] + bx[o + 3]) / 2;
+    c[3 * i + 1] = (bx[o + 1] + bx[o + 4]) / 2;
+    c[3 * i + 2] = (bx[o + 2] + bx[o + 5]) / 2;
+  }
+}
+
+/**
+ * A hierarchy over the triangles of `positions` (`x, y, z` per vertex) and `indices` (three vertex
+ * indices a triangle; omitted: consecutive vertex triples). Both arrays are referenced, never
+ * written. `options`: `strategy` `'sah'` (binned SAH, the default) or `'center'`, `maxLeafSize`
+ * (default 4). Throws a `RangeError` for a length not a multiple of 3, an index out of range or
+ * not an integer, a position that is not finite, a bad option; a `TypeError` for a non-number.
+ */
+// Wald, "On fast Construction of SAH-based Bounding Volume Hierarchies", IEEE RT 2007 (binning).
+export function fromTriangles(positions: ReadonlyNumArray, indices?: ReadonlyNumArray | null, options?: BVHOptions): MeshBVH {
+  const where = 'bvh.fromTriangles';
+  const P = checkArray(where, 'positions', positions);
+  if (P.length % 3 !== 0) throw new RangeError(`${where}: positions length must be a multiple of 3, got ${P.length}`);
+  checkFinite(where, 'positions', P, P.length);
+  const vertices = P.length / 3;
+  let count = vertices / 3;
+  let I: ArrayLike<unknown> | null = null;
+  if (indices !== undefined && indices !== null) {
+    I = checkArray(where, 'indices', indices);
+    if (I.length % 3 !== 0) throw new RangeError(`${where}: indices length must be a multiple of 3, got ${I.length}`);
+    const typed = ArrayBuffer.isView(I);
+    for (let i = 0; i < I.length; i++) {
+      const v = I[i];
+      if (!typed && typeof v !== 'number') throw new TypeError(`${where}: indices[${i}] must be a number, got ${typeof v}`);
+      if (!Number.isInteger(v) || (v as number) < 0 || (v as number) >= vertices) {
+        throw new RangeError(`${where}: indices[${i}] must be an integer vertex index in [0, ${vertices}), got ${String(v)}`);
+      }
+    }
+    count = I.length / 3;
+  } else if (vertices % 3 !== 0) {
+    throw new RangeError(`${where}: without indices, positions must hold a multiple of 3 vertices, got ${vertices}`);
+  }
+  const { sah, leaf } = checkOptions(where, options);
+  const B = newBuild(count, sah, leaf);
+  const ix = I as ReadonlyNumArray | null;
+  for (let i = 0; i < count; i++) {
+    const j = 3 * i;
+    if (ix === null) triangleBox(B.boxes, i, positions, 3 * j, 3 * j + 3, 3 * j + 6);
+    else triangleBox(B.boxes, i, positions, 3 * ix[j], 3 * ix[j + 1], 3 * ix[j + 2]);
+  }
+  centroids(B, count);
+  if (count === 0) return new MeshBVH(emptyNodes(), B.order, 0, 0, positions, ix);
+  buildTree(B, count);
+  const { nodes, depth } = finish(B);
+  return new MeshBVH(nodes, B.order, count, depth, positions, ix);
+}
+
+/**
+ * A hierarchy over packed boxes (six numbers `minx miny minz maxx maxy maxz` each, `batch`'s
+ * layout); `count` defaults to `floor(boxes.length / 6)`. The array is referenced, never written.
+ * Every coordinate must be finite (`RangeError` naming it); options as in {@link fromTriangles}.
+ */
+export function fromBoxes(boxes: ReadonlyNumArray, count?: number, options?: BVHOptions): BoxBVH {
+  const where = 'bvh.fromBoxes';
+  const A = checkArray(where, 'boxes', boxes);
+  const n = checkCount(where, count, (A.length / 6) | 0);
+  checkFinite(where, 'boxes', A, 6 * n);
+  const { sah, leaf } = checkOptions(where, options);
+  const B = newBuild(n, sah, leaf);
+  boxBounds(B.boxes, boxes, n);
+  centroids(B, n);
+  if (n === 0) return new BoxBVH(emptyNodes(), B.order, 0, 0, boxes);
+  buildTree(B, n);
+  const { nodes, depth } = finish(B);
+  return new BoxBVH(nodes, B.order, n, depth, boxes);
+}
+
+function boxBounds(out: Float32Array, boxes: ReadonlyNumArray, n: number): void {
+  for (let i = 0; i < 6 * n; i += 6) {
+    // an empty (inverted) axis keeps its values: the union over a node still contains it
+    out[i] = down32(boxes[i]); out[i + 1] = down32(boxes[i + 1]); out[i + 2] = down32(boxes[i + 2]);
+    out[i + 3] = up32(boxes[i + 3]); out[i + 4] = up32(boxes[i + 4]); out[i + 5] = up32(boxes[i + 5]);
+  }
+}
+
+function emptyNodes(): Float32Array {
+  const nodes = new Float32Array(8);
+  nodes.set([Infinity, Infinity, Infinity, -Infinity, -Infinity, -Infinity]);
+  const u = uintView(nodes);
+  u[6] = 0; u[7] = LEAF >>> 0;
+  return nodes;
+}
+
+/**
+ * Reopens a tree from its plain data (a `structuredClone` of a tree, or the same arrays received
+ * by a worker) without a rebuild. Checks the shape (`TypeError`/`RangeError`), not the bounds.
+ */
+export function fromData(data: BVHData): MeshBVH | BoxBVH {
+  const where = 'bvh.fromData';
+  if (data === null || typeof data !== 'object') throw new TypeError(`${where}: data must be a tree's data, got ${data === null ? 'null' : typeof data}`);
+  const { nodes, order, count, depth } = data;
+  if (!(nodes instanceof Float32Array) || nodes.length % 8 !== 0 || nodes.length === 0) throw new TypeError(`${where}: data.nodes must be a Float32Array of 8 floats a node`);
+  if (!(order instanceof Uint32Array) || order.length !== count) throw new TypeError(`${where}: data.order must be a Uint32Array of data.count entries`);
+  if (!Number.isInteger(depth) || depth < 0) throw new RangeError(`${where}: data.depth must be a non-negative integer, got ${String(depth)}`);
+  if (data.kind === 'mesh') {
+    const P = checkArray(where, 'data.positions', data.positions);
+    return new MeshBVH(nodes, order, count, depth, P as ReadonlyNumArray, (data.indices ?? null) as ReadonlyNumArray | null);
+  }
+  if (data.kind === 'boxes') {
+    const A = checkArray(where, 'data.boxes', data.boxes);
+    return new BoxBVH(nodes, order, count, depth, A as ReadonlyNumArray);
+  }
+  throw new RangeError(`${where}: data.kind must be 'mesh' or 'boxes', got ${String(data.kind)}`);
+}
+
+// --- Refit ----------------------------------------------------------------------------------------
+
+/**
+ * New bounds after the primitives moved, same topology: leaves from their triangles (or boxes),
+ * rounded outward to float32, then every inner node from its children. Given an array (positions
+ * of as many vertices, or boxes of as many boxes), the tree refers to it from then on
+ * (`RangeError` if its length differs, or a coordinate is not finite). Returns `tree`.
+ */
+export function refit<T extends MeshBVH | BoxBVH>(tree: T, positionsOrBoxes?: ReadonlyNumArray): T {
+  const mesh = tree.kind === 'mesh';
+  const old = mesh ? (tree as MeshBVH).positions : (tree as BoxBVH).boxes;
+  const src = positionsOrBoxes ?? old;
+  if (src !== old && src.length !== old.length) throw new RangeError(`bvh.refit: ${mesh ? 'positions' : 'boxes'} must have ${old.length} elements, got ${src.length}`);
+  const f = tree.nodes, u = infoOf(f), order = tree.order, I = mesh ? (tree as MeshBVH).indices : null;
+  for (let node = f.length / 8 - 1; node >= 0; node--) {
+    const o = 8 * node, w = u[o + 7];
+    let x0 = Infinity, y0 = Infinity, z0 = Infinity, x1 = -Infinity, y1 = -Infinity, z1 = -Infinity;
+    if (w & LEAF) {
+      const first = u[o + 6], last = first + (w & 0x7fffffff);
+      for (let k = first; k < last; k++) {
+        const p = order[k];
+        if (mesh) {
+          const j = 3 * p;
+          for (let v = 0; v < 3; v++) {
+            const b = I === null ? 3 * (j + v) : 3 * I[j + v];
+            const x = src[b], y = src[b + 1], z = src[b + 2];
+            if (!(x - x === 0 && y - y === 0 && z - z === 0)) throw new RangeError(`bvh.refit: positions[${b}..${b + 2}] must be finite`);
+            if (x < x0) x0 = x; if (x > x1) x1 = x;
+            if (y < y0) y0 = y; if (y > y1) y1 = y;
+            if (z < z0) z0 = z; if (z > z1) z1 = z;
+          }
+        } else {
+          const b = 6 * p;
+          const a0 = src[b], a1 = src[b + 1], a2 = src[b + 2], a3 = src[b + 3], a4 = src[b + 4], a5 = src[b + 5];
+          if (!(a0 - a0 + a1 - a1 + a2 - a2 + a3 - a3 + a4 - a4 + a5 - a5 === 0)) throw new RangeError(`bvh.refit: boxes[${b}..${b + 5}] must be finite`);
+          if (a0 < x0) x0 = a0; if (a1 < y0) y0 = a1; if (a2 < z0) z0 = a2;
+          if (a3 > x1) x1 = a3; if (a4 > y1) y1 = a4; if (a5 > z1) z1 = a5;
+        }
+      }
+      f[o] = down32(x0); f[o + 1] = down32(y0); f[o + 2] = down32(z0);
+      f[o + 3] = up32(x1); f[o + 4] = up32(y1); f[o + 5] = up32(z1);
+    } else {
+      const l = o + 8, r = 8 * u[o + 6];
+      f[o] = f[l] < f[r] ? f[l] : f[r];
+      f[o + 1] = f[l + 1] < f[r + 1] ? f[l + 1] : f[r + 1];
+      f[o + 2] = f[l + 2] < f[r + 2] ? f[l + 2] : f[r + 2];
+      f[o + 3] = f[l + 3] > f[r + 3] ? f[l + 3] : f[r + 3];
+      f[o + 4] = f[l + 4] > f[r + 4] ? f[l + 4] : f[r + 4];
+      f[o + 5] = f[l + 5] > f[r + 5] ? f[l + 5] : f[r + 5];
+    }
+  }
+  if (src !== old) {
+    if (mesh) (tree as MeshBVH).positions = src;
+    else (tree as BoxBVH).boxes = src;
+  }
+  return tree;
+}
+
+// --- Traversal ------------------------------------------------------------------------------------
+
+// The traversal stack of the queries that call no user code, shared and grown on demand to the
+// deepest tree seen (queryRay, which calls a visitor, keeps its own heap slots). Nothing is
+// allocated per query once it is large enough.
+let STACK = /*@__PURE__*/ new Int32Array(256);
+let STACK_T = /*@__PURE__*/ new Float64Array(256);
+function reserve(n: number): number {
+  if (n > STACK.length) { STACK = new Int32Array(2 * n); STACK_T = new Float64Array(2 * n); }
+  return 0;
+}
+
+const VA = /*@__PURE__*/ new Float64Array(3), VB = /*@__PURE__*/ new Float64Array(3), VC = /*@__PURE__*/ new Float64Array(3);
+const BARY = /*@__PURE__*/ new Float64Array(3);
+
+// Per query: the grown-box origins (near and far plane per axis), 1/d, and the t slack.
+let NX = 0, NY = 0, NZ = 0, FX = 0, FY = 0, FZ = 0, IX = 0, IY = 0, IZ = 0, SLACK = 0;
+let OX0 = 0, OY0 = 0, OZ0 = 0, OX1 = 0, OY1 = 0, OZ1 = 0;
+
+/**
+ * Sets the query's slab constants for a ray against a tree whose root box is at `f[0..5]`;
+ * false when the ray is outside the conditions of the margin argument (the caller goes linear).
+ */
+function setupRay(f: Float32Array, ray: RayLike): boolean {
+  const o = ray.origin, d = ray.direction;
+  const ox = o[0], oy = o[1], oz = o[2], dx = d[0], dy = d[1], dz = d[2];
+  const ax = dx < 0 ? -dx : dx, ay = dy < 0 ? -dy : dy, az = dz < 0 ? -dz : dz;
+  const dm = ax > ay ? (ax > az ? ax : az) : ay > az ? ay : az;
+  if (!(dm >= D_SMALL && dm <= D_LARGE)) return false;
+  // the scene's extent seen from the origin, and the origin's size
+  let s = 0, v: number;
+  v = f[0] - ox; v = v < 0 ? -v : v; if (v > s) s = v;
+  v = f[3] - ox; v = v < 0 ? -v : v; if (v > s) s = v;
+  v = f[1] - oy; v = v < 0 ? -v : v; if (v > s) s = v;
+  v = f[4] - oy; v = v < 0 ? -v : v; if (v > s) s = v;
+  v = f[2] - oz; v = v < 0 ? -v : v; if (v > s) s = v;
+  v = f[5] - oz; v = v < 0 ? -v : v; if (v > s) s = v;
+  v = ox < 0 ? -ox : ox; let m = v;
+  v = oy < 0 ? -oy : oy; if (v > m) m = v;
+  v = oz < 0 ? -oz : oz; if (v > m) m = v;
+  const pad = (s + m) * MARGIN + MARGIN_FLOOR;
+  if (!(pad < Infinity) || !(ray.tMax >= 0)) return false;
+  IX = 1 / dx; IY = 1 / dy; IZ = 1 / dz;
+  // near plane of a grown box: min − pad (d ≥ 0) or max + pad; far plane the other
+  OX0 = ox + pad; OX1 = ox - pad; OY0 = oy + pad; OY1 = oy - pad; OZ0 = oz + pad; OZ1 = oz - pad;
+  if (IX >= 0) { NX = 0; FX = 3; } else { NX = 3; FX = 0; const t = OX0; OX0 = OX1; OX1 = t; }
+  if (IY >= 0) { NY = 1; FY = 4; } else { NY = 4; FY = 1; const t = OY0; OY0 = OY1; OY1 = t; }
+  if (IZ >= 0) { NZ = 2; FZ = 5; } else { NZ = 5; FZ = 2; const t = OZ0; OZ0 = OZ1; OZ1 = t; }
+  SLACK = pad / dm;
+  return true;
+}
+
+/** Entry distance of the ray into node `o`'s grown box within [−slack, tLim], or Infinity. */
+function enter(f: Float32Array, o: number, tLim: number): number {
+  let t0 = -SLACK, t1 = tLim;
+  let tn = (f[o + NX] - OX0) * IX, tf = (f[o + FX] - OX1) * IX;
+  // a NaN (0 · ∞: origin on a plane of a zero direction component) leaves the slab unbounded
+  t0 = tn > t0 ? tn : t0;
+  t1 = tf < t1 ? tf : t1;
+  tn = (f[o + NY] - OY0) * IY; tf = (f[o + FY] - OY1) * IY;
+  t0 = tn > t0 ? tn : t0;
+  t1 = tf < t1 ? tf : t1;
+  tn = (f[o + NZ] - OZ0) * IZ; tf = (f[o + FZ] - OZ1) * IZ;
+  t0 = tn > t0 ? tn : t0;
+  t1 = tf < t1 ? tf : t1;
+  return t0 <= t1 ? t0 : Infinity;
+}
+
+/** Triangle `i`'s vertices into VA, VB, VC. */
+function load(P: ReadonlyNumArray, I: ReadonlyNumArray | null, i: number): void {
+  const j = 3 * i;
+  let a: number, b: number, c: number;
+  if (I === null) { a = 3 * j; b = a + 3; c = a + 6; } else { a = 3 * I[j]; b = 3 * I[j + 1]; c = 3 * I[j + 2]; }
+  VA[0] = P[a]; VA[1] = P[a + 1]; VA[2] = P[a + 2];
+  VB[0] = P[b]; VB[1] = P[b + 1]; VB[2] = P[b + 2];
+  VC[0] = P[c]; VC[1] = P[c + 1]; VC[2] = P[c + 2];
+}
+
+/** The linear loop: the definition of the answer, for rays outside the margin's conditions. */
+function linear(outHit: NumArray | null, tree: MeshBVH, ray: RayLike): number {
+  const P = tree.positions, I = tree.indices;
+  let best = -1, tBest = Infinity, b0 = 0, b1 = 0, b2 = 0;
+  for (let i = 0; i < tree.count; i++) {
+    load(P, I, i);
+    const t = rayTriangle(ray, VA, VB, VC, BARY);
+    if (t !== Infinity && (best < 0 || t < tBest)) {
+      best = i; tBest = t; b0 = BARY[0]; b1 = BARY[1]; b2 = BARY[2];
+      if (outHit === null) return best;
+    }
+  }
+  if (outHit !== null) writeHit(outHit, best, tBest, b0, b1, b2);
+  return best;
+}
+
+function writeHit(outHit: NumArray, best: number, t: number, b0: number, b1: number, b2: number): void {
+  outHit[0] = best;
+  if (best < 0) {
+    outHit[1] = Infinity;
+  } else {
+    outHit[1] = t; outHit[2] = b0; outHit[3] = b1; outHit[4] = b2;
+  }
+}
+
+/**
+ * The nearest triangle the ray meets: `outHit` gets `[index, t, b0, b1, b2]` (or `[-1, Infinity]`
+ * with the weights untouched), as `batch.intersectRayTriangles(outHit, ray, positions, indices)`
+ * writes it, bit for bit (the same `triangle.intersectRay` per triangle, ties in `t` to the lowest
+ * index, `ray.tMax` respected). Returns the index or −1. Allocates nothing.
+ */
+export function intersectRay(outHit: NumArray, tree: MeshBVH, ray: RayLike): number {
+  const f = tree.nodes;
+  if (tree.count === 0) { outHit[0] = -1; outHit[1] = Infinity; return -1; }
+  if (!setupRay(f, ray)) return linear(outHit, tree, ray);
+  const u = infoOf(f), order = tree.order, P = tree.positions, I = tree.indices, tMax = ray.tMax;
+  const base = reserve(tree.depth + 2), S = STACK, ST = STACK_T;
+  let sp = base, best = -1, tBest = tMax, tLim = tMax + SLACK, b0 = 0, b1 = 0, b2 = 0;
+  let node = 0;
+  if (enter(f, 0, tLim) === Infinity) node = -1;
+  while (node >= 0) {
+    const o = 8 * node, w = u[o + 7];
+    if (w & LEAF) {
+      const first = u[o + 6], last = first + (w & 0x7fffffff);
+      for (let k = first; k < last; k++) {
+        const i = order[k];
+        load(P, I, i);
+        const t = rayTriangle(ray, VA, VB, VC, BARY);
+        if (t === Infinity) continue;
+        if (best < 0 || t < tBest || (t === tBest && i < best)) {
+          best = i; tBest = t; tLim = t + SLACK;
+          b0 = BARY[0]; b1 = BARY[1]; b2 = BARY[2];
+        }
+      }
+      node = -1;
+    } else {
+      const l = node + 1, r = u[o + 6];
+      const tl = enter(f, 8 * l, tLim), tr = enter(f, 8 * r, tLim);
+      if (tl !== Infinity) {
+        if (tr !== Infinity) {
+          // nearest child first; the other waits with its entry distance
+          if (tr < tl) { S[sp] = l; ST[sp] = tl; node = r; } else { S[sp] = r; ST[sp] = tr; node = l; }
+          sp++;
+        } else {
+          node = l;
+        }
+      } else {
+        node = tr !== Infinity ? r : -1;
+      }
+    }
+    // pop: a waiting node entered beyond the nearest hit (plus the slack) is skipped
+    while (node < 0 && sp > base) {
+      sp--;
+      if (ST[sp] <= tLim) node = S[sp];
+    }
+  }
+  writeHit(outHit, best, tBest, b0, b1, b2);
+  return best;
+}
+
+/**
+ * Whether some triangle is hit with `t` in `[0, ray.tMax]` (shadow and occlusion rays): true
+ * exactly when {@link intersectRay} (and `batch.intersectRayTriangles`) would find a hit; stops at
+ * the first. Allocates nothing.
+ */
+export function intersectRayAny(tree: MeshBVH, ray: RayLike): boolean {
+  const f = tree.nodes;
+  if (tree.count === 0) return false;
+  if (!setupRay(f, ray)) return linear(null, tree, ray) >= 0;
+  const u = infoOf(f), order = tree.order, P = tree.positions, I = tree.indices, tLim = ray.tMax + SLACK;
+  const base = reserve(tree.depth + 2), S = STACK;
+  let sp = base, node = enter(f, 0, tLim) === Infinity ? -1 : 0;
+  while (node >= 0) {
+    const o = 8 * node, w = u[o + 7];
+    if (w & LEAF) {
+      const first = u[o + 6], last = first + (w & 0x7fffffff);
+      for (let k = first; k < last; k++) {
+        load(P, I, order[k]);
+        if (rayTriangle(ray, VA, VB, VC) !== Infinity) return true;
+      }
+      node = -1;
+    } else {
+      const l = node + 1, r = u[o + 6];
+      const tl = enter(f, 8 * l, tLim), tr = enter(f, 8 * r, tLim);
+      if (tl !== Infinity) {
+        if (tr !== Infinity) { S[sp++] = r; }
+        node = l;
+      } else {
+        node = tr !== Infinity ? r : -1;
+      }
+    }
+    if (node < 0 && sp > base) node = S[--sp];
+  }
+  return false;
+}
+
+// The box of one primitive, for aabb.intersectRay and frustum.intersectsAABB at the leaves.
+const BOX = /*@__PURE__*/ { min: new Float64Array(3), max: new Float64Array(3) };
+function loadBox(boxes: ReadonlyNumArray, i: number): void {
+  const b = 6 * i, lo = BOX.min, hi = BOX.max;
+  lo[0] = boxes[b]; lo[1] = boxes[b + 1]; lo[2] = boxes[b + 2];
+  hi[0] = boxes[b + 3]; hi[1] = boxes[b + 4]; hi[2] = boxes[b + 5];
+}
+
+// A binary min-heap of (t, entry) for queryRay: an entry ≥ 0 is a node, −1 − i is box i.
+let HEAP_T = /*@__PURE__*/ new Float64Array(64);
+let HEAP_V = /*@__PURE__*/ new Int32Array(64);
+let HEAP_TOP = 0;
+
+/** Adds (t, v) to the heap at `base` holding `size` entries; returns the new size. */
+function heapPush(base: number, size: number, t: number, v: number): number {
+  const H = HEAP_T, V = HEAP_V;
+  let k = size;
+  while (k > 0) {
+    const p = (k - 1) >> 1;
+    if (H[base + p] <= t) break;
+    H[base + k] = H[base + p]; V[base + k] = V[base + p]; k = p;
+  }
+  H[base + k] = t; V[base + k] = v;
+  return size + 1;
+}
+
+/** A node's heap key: its grown-box entry clamped to tMax as the boxes' entries are (≤ each of them). */
+function nodeKey(f: Float32Array, o: number, tLim: number, tMax: number): number {
+  const t = enter(f, o, tLim);
+  return t === Infinity ? t : t < tMax ? t : tMax;
+}
+
+/**
+ * Calls `visit(index, tEnter)` for every box that the ray enters within `[0, tMax]`, in
+ * nondecreasing `tEnter` (`tEnter` as `batch.intersectRayBoxes` writes it, the same
+ * `aabb.intersectRay` per box): every box that kernel reports hit is visited. `visit` may return a
+ * smaller `tMax`: boxes entered beyond it are not visited (those entered at exactly it still are).
+ * A visitor may run other queries, this one included.
+ */
+export function queryRay(tree: BoxBVH, ray: RayLike, visit: (index: number, tEnter: number) => number | undefined): void {
+  const f = tree.nodes, boxes = tree.boxes, order = tree.order;
+  if (tree.count === 0) return;
+  if (!setupRay(f, ray)) {
+    // outside the margin's conditions: every box, sorted by its entry (allocates; rare rays only)
+    const hits: [number, number][] = [];
+    for (let i = 0; i < tree.count; i++) {
+      loadBox(boxes, i);
+      const t = rayBox(BOX, ray);
+      if (t !== Infinity) hits.push([t, i]);
+    }
+    hits.sort((a, b) => a[0] - b[0] || a[1] - b[1]);
+    let tm = Infinity;
+    for (const [t, i] of hits) {
+      if (t > tm) break;
+      const r = visit(i, t);
+      if (typeof r === 'number' && r < tm) tm = r;
+    }
+    return;
+  }
+  const u = infoOf(f), tMax = ray.tMax, tLim = tMax + SLACK;
+  // the heap's slots for this call start at HEAP_TOP (a nested call takes the slots above)
+  const base = HEAP_TOP;
+  let size = 0, tCut = tMax;
+  const need = base + f.length / 8 + tree.count + 1;
+  if (need > HEAP_T.length) {
+    const t = new Float64Array(2 * need), v = new Int32Array(2 * need);
+    t.set(HEAP_T); v.set(HEAP_V); HEAP_T = t; HEAP_V = v;
+  }
+  const t0 = nodeKey(f, 0, tLim, tMax);
+  if (t0 === Infinity) return;
+  HEAP_TOP = need;
+  try {
+    size = heapPush(base, size, t0, 0);
+    while (size > 0) {
+      const H = HEAP_T, V = HEAP_V;
+      const t = H[base], v = V[base];
+      if (t > tCut) break;
+      // pop the minimum
+      const lt = H[base + size - 1], lv = V[base + size - 1];
+      size--;
+      let k = 0;
+      for (;;) {
+        let c = 2 * k + 1;
+        if (c >= size) break;
+        if (c + 1 < size && H[base + c + 1] < H[base + c]) c++;
+        if (H[base + c] >= lt) break;
+        H[base + k] = H[base + c]; V[base + k] = V[base + c]; k = c;
+      }
+      H[base + k] = lt; V[base + k] = lv;
+      if (v < 0) {
+        const r = visit(-1 - v, t);
+        if (typeof r === 'number' && r < tCut) tCut = r;
+        // a nested query may have set the slab constants for another ray: set them back
+        setupRay(f, ray);
+        continue;
+      }
+      const o = 8 * v, w = u[o + 7];
+      if (w & LEAF) {
+        const first = u[o + 6], last = first + (w & 0x7fffffff);
+        for (let j = first; j < last; j++) {
+          const i = order[j];
+          loadBox(boxes, i);
+          const tb = rayBox(BOX, ray);
+          if (tb !== Infinity) size = heapPush(base, size, tb, -1 - i);
+        }
+      } else {
+        const tl = nodeKey(f, o + 8, tLim, tMax), r = u[o + 6], tr = nodeKey(f, 8 * r, tLim, tMax);
+        if (tl !== Infinity) size = heapPush(base, size, tl, v + 1);
+        if (tr !== Infinity) size = heapPush(base, size, tr, r);
+      }
+    }
+  } finally {
+    HEAP_TOP = base;
+  }
+}
+
+/** Frustum plane test of a node box: −1 all outside one plane (with a doubled pad), 1 inside all, 0 neither. */
+function classify(P: ArrayLike<number>, f: Float32Array, o: number): number {
+  let inside = true;
+  for (let p = 0; p < 24; p += 4) {
+    const x = P[p], y = P[p + 1], z = P[p + 2], d = P[p + 3];
+    // p-vertex (the corner furthest along the normal) and n-vertex (the nearest)
+    const px = f[o + (x > 0 ? 3 : 0)], py = f[o + (y > 0 ? 4 : 1)], pz = f[o + (z > 0 ? 5 : 2)];
+    const a = x * px, b = y * py, c = z * pz;
+    const s = a + b + c + d;
+    // twice frustum.intersectsAABB's pad: a node out by this margin has every box inside it out by
+    // the single pad, rounding included (the products and sums are monotone in the corner)
+    if (s < 0 && s + 2.384185791015625e-7 * ((a < 0 ? -a : a) + (b < 0 ? -b : b) + (c < 0 ? -c : c) + (d < 0 ? -d : d)) < -1.6543612251060553e-24) return -1;
+    if (inside) {
+      const s2 = x * f[o + (x > 0 ? 0 : 3)] + y * f[o + (y > 0 ? 1 : 4)] + z * f[o + (z > 0 ? 2 : 5)] + d;
+      // every corner of the node, hence every box's p-vertex, has s ≥ 0: no box is culled by this plane
+      if (!(s2 >= 0)) inside = false;
+    }
+  }
+  return inside ? 1 : 0;
+}
+
+/**
+ * Frustum culling through the tree: `outMask[i]` = 1 for each kept box, 0 for culled ones, the
+ * mask of `batch.cullBoxes(outMask, frustum, boxes, count)` bit for bit; returns the kept count.
+ * Subtrees whose node box is outside a plane (with twice the test's pad) are culled whole, those
+ * inside every plane kept whole (an empty box still culled); the rest are tested box by box with
+ * `frustum.intersectsAABB`. `outMask` must hold `tree.count` entries (`RangeError`).
+ */
+export function cullBoxes(outMask: Uint8Array, tree: BoxBVH, frustum: FrustumLike): number {
+  const n = tree.count;
+  if (outMask.length < n) throw new RangeError(`bvh.cullBoxes: outMask must hold ${n} entries, got ${outMask.length}`);
+  if (n === 0) return 0;
+  const f = tree.nodes, u = infoOf(f), order = tree.order, boxes = tree.boxes, P = frustum.data;
+  const base = reserve(tree.depth + 2), S = STACK;
+  let sp = base, node = 0, kept = 0;
+  while (node >= 0) {
+    const o = 8 * node, w = u[o + 7];
+    const c = classify(P, f, o);
+    if (c !== 0 || w & LEAF) {
+      // the primitives of the subtree: from its leftmost leaf's first to its rightmost leaf's end
+      let lo = node, hi = node;
+      while (!(u[8 * lo + 7] & LEAF)) lo++;
+      while (!(u[8 * hi + 7] & LEAF)) hi = u[8 * hi + 6];
+      const first = u[8 * lo + 6], last = u[8 * hi + 6] + (u[8 * hi + 7] & 0x7fffffff);
+      for (let k = first; k < last; k++) {
+        const i = order[k];
+        let m = 0;
+        if (c < 0) m = 0;
+        else if (c > 0) {
+          // the empty-box rule of frustum.intersectsAABB (keep in sync; test/accel/bvh.test.ts compares masks)
+          const b = 6 * i;
+          m = boxes[b] > boxes[b + 3] || boxes[b + 1] > boxes[b + 4] || boxes[b + 2] > boxes[b + 5] ? 0 : 1;
+        } else {
+          loadBox(boxes, i);
+          m = intersectsAABB(frustum, BOX) ? 1 : 0;
+        }
+        outMask[i] = m;
+        kept += m;
+      }
+      node = sp > base ? S[--sp] : -1;
+    } else {
+      S[sp++] = u[o + 6];
+      node = node + 1;
+    }
+  }
+  return kept;
+}
+
+// closestPoint's candidate point, query point and box margin
+const Q = /*@__PURE__*/ new Float64Array(3);
+let CP_X = 0, CP_Y = 0, CP_Z = 0, CP_PAD = 0;
+
+/** Distance from the query point to node `o`'s box grown by the margin (a lower bound for its triangles). */
+function dist(f: Float32Array, o: number): number {
+  const px = CP_X, py = CP_Y, pz = CP_Z, pad = CP_PAD;
+  let dx = f[o] - pad - px, e = px - f[o + 3] - pad;
+  dx = dx > e ? dx : e; dx = dx > 0 ? dx : 0;
+  let dy = f[o + 1] - pad - py; e = py - f[o + 4] - pad;
+  dy = dy > e ? dy : e; dy = dy > 0 ? dy : 0;
+  let dz = f[o + 2] - pad - pz; e = pz - f[o + 5] - pad;
+  dz = dz > e ? dz : e; dz = dz > 0 ? dz : 0;
+  return Math.sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+/**
+ * The triangle nearest to `p` within `maxDistance` (inclusive), or −1: `outHit` gets
+ * `[index, x, y, z, distance]`, the point as `triangle.closestPoint` gives it for that triangle and
+ * the distance `√(Δx² + Δy² + Δz²)` in double, the minimum over all triangles (ties to the lowest
+ * index); untouched past `outHit[0] = −1` on a miss. Allocates nothing.
+ */
+// Ericson, Real-Time Collision Detection (2005) §5.1.5 per triangle; nearest-first box pruning.
+export function closestPoint(outHit: NumArray, tree: MeshBVH, p: ReadonlyNumArray, maxDistance = Infinity): number {
+  const f = tree.nodes, u = infoOf(f), order = tree.order, P = tree.positions, I = tree.indices;
+  const px = p[0], py = p[1], pz = p[2];
+  let best = -1, dBest = maxDistance, bx = 0, by = 0, bz = 0;
+  if (tree.count === 0 || !(px - px === 0 && py - py === 0 && pz - pz === 0) || !(maxDistance >= 0)) { outHit[0] = -1; return -1; }
+  // boxes grown by the margin of the ray queries, so rounding in closestPoint never hides a triangle
+  let s = 0, v: number;
+  for (let k = 0; k < 3; k++) {
+    const c = k === 0 ? px : k === 1 ? py : pz;
+    v = f[k] - c; v = v < 0 ? -v : v; if (v > s) s = v;
+    v = f[k + 3] - c; v = v < 0 ? -v : v; if (v > s) s = v;
+    v = c < 0 ? -c : c; s += v;
+  }
+  CP_PAD = s * MARGIN + MARGIN_FLOOR; CP_X = px; CP_Y = py; CP_Z = pz;
+  const base = reserve(tree.depth + 2), S = STACK, ST = STACK_T;
+  let sp = base, node = dist(f, 0) <= dBest ? 0 : -1;
+  while (node >= 0) {
+    const o = 8 * node, w = u[o + 7];
+    if (w & LEAF) {
+      const first = u[o + 6], last = first + (w & 0x7fffffff);
+      for (let k = first; k < last; k++) {
+        const i = order[k];
+        load(P, I, i);
+        triangleClosestPoint(Q, p, VA, VB, VC);
+        const dx = Q[0] - px, dy = Q[1] - py, dz = Q[2] - pz;
+        const d = Math.sqrt(dx * dx + dy * dy + dz * dz);
+        if (d < dBest || (d === dBest && (best < 0 || i < best))) {
+          best = i; dBest = d; bx = Q[0]; by = Q[1]; bz = Q[2];
+        }
+      }
+      node = -1;
+    } else {
+      const l = node + 1, r = u[o + 6];
+      const dl = dist(f, 8 * l), dr = dist(f, 8 * r);
+      if (dl <= dBest) {
+        if (dr <= dBest) {
+          if (dr < dl) { S[sp] = l; ST[sp] = dl; node = r; } else { S[sp] = r; ST[sp] = dr; node = l; }
+          sp++;
+        } else {
+          node = l;
+        }
+      } else {
+        node = dr <= dBest ? r : -1;
+      }
+    }
+    while (node < 0 && sp > base) {
+      sp--;
+      if (ST[sp] <= dBest) node = S[sp];
+    }
+  }
+  outHit[0] = best;
+  if (best >= 0) { outHit[1] = bx; outHit[2] = by; outHit[3] = bz; outHit[4] = dBest; }
+  return best;
+}
