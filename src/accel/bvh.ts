@@ -94,8 +94,10 @@ export class MeshBVH {
   positions: ReadonlyNumArray;
   /** The caller's triangle indices, or null for consecutive vertex triples. */
   indices: ReadonlyNumArray | null;
+  /** The uint32 view of `nodes`' buffer (child and leaf words). */
+  nodeInfo: Uint32Array;
   constructor(nodes: Float32Array, order: Uint32Array, count: number, depth: number, positions: ReadonlyNumArray, indices: ReadonlyNumArray | null) {
-    this.nodes = nodes; this.order = order; this.count = count; this.depth = depth;
+    this.nodes = nodes; this.nodeInfo = uintView(nodes); this.order = order; this.count = count; this.depth = depth;
     this.positions = positions; this.indices = indices;
   }
 }
@@ -113,21 +115,15 @@ export class BoxBVH {
   depth: number;
   /** The caller's boxes, six numbers each (referenced, never written). */
   boxes: ReadonlyNumArray;
+  /** The uint32 view of `nodes`' buffer (child and leaf words). */
+  nodeInfo: Uint32Array;
   constructor(nodes: Float32Array, order: Uint32Array, count: number, depth: number, boxes: ReadonlyNumArray) {
-    this.nodes = nodes; this.order = order; this.count = count; this.depth = depth; this.boxes = boxes;
+    this.nodes = nodes; this.nodeInfo = uintView(nodes); this.order = order; this.count = count; this.depth = depth; this.boxes = boxes;
   }
 }
 
 function uintView(nodes: Float32Array): Uint32Array {
   return new Uint32Array(nodes.buffer, nodes.byteOffset, nodes.length);
-}
-
-// One uint32 view per node array, made once (a WeakMap lookup per query, no allocation).
-const VIEWS = /*@__PURE__*/ new WeakMap<Float32Array, Uint32Array>();
-function infoOf(nodes: Float32Array): Uint32Array {
-  let u = VIEWS.get(nodes);
-  if (u === undefined) { u = uintView(nodes); VIEWS.set(nodes, u); }
-  return u;
 }
 
 // --- Validation ---------------------------------------------------------------------------------
@@ -192,114 +188,125 @@ function buildTree(B: Build, count: number): void {
   buildNode(B, 0, count, 0);
 }
 
-function buildNode(B: Build, start: number, end: number, level: number): number {
-  const node = B.used++;
-  const f = B.nodes, u = B.info, bx = B.boxes, c = B.cent, order = B.order;
-  if (level > B.depth) B.depth = level;
-  // bounds of the primitives and of their centroids
+// Bounds of a node's primitives (NB[0..5]) and of their centroids (NB[6..11]).
+const NB = /*@__PURE__*/ new Float64Array(12);
+function nodeBounds(bx: Float32Array, c: Float32Array, order: Uint32Array, start: number, end: number): void {
   let x0 = Infinity, y0 = Infinity, z0 = Infinity, x1 = -Infinity, y1 = -Infinity, z1 = -Infinity;
   let cx0 = Infinity, cy0 = Infinity, cz0 = Infinity, cx1 = -Infinity, cy1 = -Infinity, cz1 = -Infinity;
   for (let k = start; k < end; k++) {
     const p = order[k], b = 6 * p, q = 3 * p;
-    if (bx[b] < x0) x0 = bx[b];
-    if (bx[b + 1] < y0) y0 = bx[b + 1];
-    if (bx[b + 2] < z0) z0 = bx[b + 2];
-    if (bx[b + 3] > x1) x1 = bx[b + 3];
-    if (bx[b + 4] > y1) y1 = bx[b + 4];
-    if (bx[b + 5] > z1) z1 = bx[b + 5];
-    const px = c[q], py = c[q + 1], pz = c[q + 2];
-    if (px < cx0) cx0 = px;
-    if (px > cx1) cx1 = px;
-    if (py < cy0) cy0 = py;
-    if (py > cy1) cy1 = py;
-    if (pz < cz0) cz0 = pz;
-    if (pz > cz1) cz1 = pz;
+    let v = bx[b];
+    if (v < x0) x0 = v;
+    v = bx[b + 1]; if (v < y0) y0 = v;
+    v = bx[b + 2]; if (v < z0) z0 = v;
+    v = bx[b + 3]; if (v > x1) x1 = v;
+    v = bx[b + 4]; if (v > y1) y1 = v;
+    v = bx[b + 5]; if (v > z1) z1 = v;
+    v = c[q]; if (v < cx0) cx0 = v; if (v > cx1) cx1 = v;
+    v = c[q + 1]; if (v < cy0) cy0 = v; if (v > cy1) cy1 = v;
+    v = c[q + 2]; if (v < cz0) cz0 = v; if (v > cz1) cz1 = v;
   }
-  const o = 8 * node;
-  f[o] = x0; f[o + 1] = y0; f[o + 2] = z0; f[o + 3] = x1; f[o + 4] = y1; f[o + 5] = z1;
+  NB[0] = x0; NB[1] = y0; NB[2] = z0; NB[3] = x1; NB[4] = y1; NB[5] = z1;
+  NB[6] = cx0; NB[7] = cy0; NB[8] = cz0; NB[9] = cx1; NB[10] = cy1; NB[11] = cz1;
+}
+
+// The best split found so far by binAxis: cost, axis, bin.
+const BEST = /*@__PURE__*/ new Float64Array(3); // cost, axis, bin
+
+/** Bins the centroids of order[start, end) along `a` into `nb` bins and keeps the cheapest SAH split. */
+function binAxis(bx: Float32Array, c: Float32Array, order: Uint32Array, start: number, end: number, a: number, lo: number, scale: number, nb: number): void {
   const n = end - start;
-  const ex = cx1 - cx0, ey = cy1 - cy0, ez = cz1 - cz0;
+  for (let i = 0; i < nb; i++) {
+    BIN_N[i] = 0;
+    const g = 6 * i;
+    BIN_B[g] = Infinity; BIN_B[g + 1] = Infinity; BIN_B[g + 2] = Infinity;
+    BIN_B[g + 3] = -Infinity; BIN_B[g + 4] = -Infinity; BIN_B[g + 5] = -Infinity;
+  }
+  for (let k = start; k < end; k++) {
+    const p = order[k];
+    let i = ((c[3 * p + a] - lo) * scale) | 0;
+    if (i >= nb) i = nb - 1;
+    BIN_N[i]++;
+    const b = 6 * p, g = 6 * i;
+    let v = bx[b];
+    if (v < BIN_B[g]) BIN_B[g] = v;
+    v = bx[b + 1]; if (v < BIN_B[g + 1]) BIN_B[g + 1] = v;
+    v = bx[b + 2]; if (v < BIN_B[g + 2]) BIN_B[g + 2] = v;
+    v = bx[b + 3]; if (v > BIN_B[g + 3]) BIN_B[g + 3] = v;
+    v = bx[b + 4]; if (v > BIN_B[g + 4]) BIN_B[g + 4] = v;
+    v = bx[b + 5]; if (v > BIN_B[g + 5]) BIN_B[g + 5] = v;
+  }
+  // sweep from the right: area and count of bins i … nb − 1
+  let rx0 = Infinity, ry0 = Infinity, rz0 = Infinity, rx1 = -Infinity, ry1 = -Infinity, rz1 = -Infinity, rn = 0;
+  for (let i = nb - 1; i > 0; i--) {
+    const g = 6 * i;
+    if (BIN_B[g] < rx0) rx0 = BIN_B[g];
+    if (BIN_B[g + 1] < ry0) ry0 = BIN_B[g + 1];
+    if (BIN_B[g + 2] < rz0) rz0 = BIN_B[g + 2];
+    if (BIN_B[g + 3] > rx1) rx1 = BIN_B[g + 3];
+    if (BIN_B[g + 4] > ry1) ry1 = BIN_B[g + 4];
+    if (BIN_B[g + 5] > rz1) rz1 = BIN_B[g + 5];
+    rn += BIN_N[i];
+    RIGHT_N[i] = rn;
+    RIGHT_A[i] = rn > 0 ? halfArea(rx0, ry0, rz0, rx1, ry1, rz1) : 0;
+  }
+  let lx0 = Infinity, ly0 = Infinity, lz0 = Infinity, lx1 = -Infinity, ly1 = -Infinity, lz1 = -Infinity, ln = 0;
+  for (let i = 0; i < nb - 1; i++) {
+    const g = 6 * i;
+    if (BIN_B[g] < lx0) lx0 = BIN_B[g];
+    if (BIN_B[g + 1] < ly0) ly0 = BIN_B[g + 1];
+    if (BIN_B[g + 2] < lz0) lz0 = BIN_B[g + 2];
+    if (BIN_B[g + 3] > lx1) lx1 = BIN_B[g + 3];
+    if (BIN_B[g + 4] > ly1) ly1 = BIN_B[g + 4];
+    if (BIN_B[g + 5] > lz1) lz1 = BIN_B[g + 5];
+    ln += BIN_N[i];
+    if (ln === 0 || ln === n) continue;
+    const cost = halfArea(lx0, ly0, lz0, lx1, ly1, lz1) * ln + RIGHT_A[i + 1] * RIGHT_N[i + 1];
+    if (cost < BEST[0]) { BEST[0] = cost; BEST[1] = a; BEST[2] = i + 1; }
+  }
+}
+
+function buildNode(B: Build, start: number, end: number, level: number): number {
+  const node = B.used++;
+  const f = B.nodes, u = B.info, order = B.order, c = B.cent;
+  if (level > B.depth) B.depth = level;
+  nodeBounds(B.boxes, c, order, start, end);
+  const o = 8 * node;
+  f[o] = NB[0]; f[o + 1] = NB[1]; f[o + 2] = NB[2]; f[o + 3] = NB[3]; f[o + 4] = NB[4]; f[o + 5] = NB[5];
+  const n = end - start;
+  const ex = NB[9] - NB[6], ey = NB[10] - NB[7], ez = NB[11] - NB[8];
   let axis = -1, split = 0;
   if (n > 1 && (ex > 0 || ey > 0 || ez > 0)) {
     if (B.sah) {
-      // binned SAH over the three axes (Wald 2007): cost = A_l·N_l + A_r·N_r, against the leaf's A·N
-      let bestCost = n <= B.leaf ? halfArea(x0, y0, z0, x1, y1, z1) * (n - 1) : Infinity;
-      for (let a = 0; a < 3; a++) {
-        const lo = a === 0 ? cx0 : a === 1 ? cy0 : cz0, ext = a === 0 ? ex : a === 1 ? ey : ez;
-        if (!(ext > 0)) continue;
-        const scale = BINS / ext;
-        BIN_N.fill(0);
-        for (let i = 0; i < BINS; i++) {
-          BIN_B[6 * i] = Infinity; BIN_B[6 * i + 1] = Infinity; BIN_B[6 * i + 2] = Infinity;
-          BIN_B[6 * i + 3] = -Infinity; BIN_B[6 * i + 4] = -Infinity; BIN_B[6 * i + 5] = -Infinity;
-        }
-        for (let k = start; k < end; k++) {
-          const p = order[k];
-          let i = ((c[3 * p + a] - lo) * scale) | 0;
-          if (i >= BINS) i = BINS - 1;
-          BIN_N[i]++;
-          const b = 6 * p, g = 6 * i;
-          if (bx[b] < BIN_B[g]) BIN_B[g] = bx[b];
-          if (bx[b + 1] < BIN_B[g + 1]) BIN_B[g + 1] = bx[b + 1];
-          if (bx[b + 2] < BIN_B[g + 2]) BIN_B[g + 2] = bx[b + 2];
-          if (bx[b + 3] > BIN_B[g + 3]) BIN_B[g + 3] = bx[b + 3];
-          if (bx[b + 4] > BIN_B[g + 4]) BIN_B[g + 4] = bx[b + 4];
-          if (bx[b + 5] > BIN_B[g + 5]) BIN_B[g + 5] = bx[b + 5];
-        }
-        // sweep from the right: area and count of bins i.. BINS−1
-        let rx0 = Infinity, ry0 = Infinity, rz0 = Infinity, rx1 = -Infinity, ry1 = -Infinity, rz1 = -Infinity, rn = 0;
-        for (let i = BINS - 1; i > 0; i--) {
-          const g = 6 * i;
-          if (BIN_B[g] < rx0) rx0 = BIN_B[g];
-          if (BIN_B[g + 1] < ry0) ry0 = BIN_B[g + 1];
-          if (BIN_B[g + 2] < rz0) rz0 = BIN_B[g + 2];
-          if (BIN_B[g + 3] > rx1) rx1 = BIN_B[g + 3];
-          if (BIN_B[g + 4] > ry1) ry1 = BIN_B[g + 4];
-          if (BIN_B[g + 5] > rz1) rz1 = BIN_B[g + 5];
-          rn += BIN_N[i];
-          RIGHT_N[i] = rn;
-          RIGHT_A[i] = rn > 0 ? halfArea(rx0, ry0, rz0, rx1, ry1, rz1) : 0;
-        }
-        let lx0 = Infinity, ly0 = Infinity, lz0 = Infinity, lx1 = -Infinity, ly1 = -Infinity, lz1 = -Infinity, ln = 0;
-        for (let i = 0; i < BINS - 1; i++) {
-          const g = 6 * i;
-          if (BIN_B[g] < lx0) lx0 = BIN_B[g];
-          if (BIN_B[g + 1] < ly0) ly0 = BIN_B[g + 1];
-          if (BIN_B[g + 2] < lz0) lz0 = BIN_B[g + 2];
-          if (BIN_B[g + 3] > lx1) lx1 = BIN_B[g + 3];
-          if (BIN_B[g + 4] > ly1) ly1 = BIN_B[g + 4];
-          if (BIN_B[g + 5] > lz1) lz1 = BIN_B[g + 5];
-          ln += BIN_N[i];
-          if (ln === 0 || ln === n) continue;
-          const cost = halfArea(lx0, ly0, lz0, lx1, ly1, lz1) * ln + RIGHT_A[i + 1] * RIGHT_N[i + 1];
-          if (cost < bestCost) { bestCost = cost; axis = a; split = i + 1; }
-        }
-      }
+      // binned SAH (Wald 2007): cost A_l·N_l + A_r·N_r against the leaf's A·(N − 1)
+      BEST[0] = n <= B.leaf ? halfArea(NB[0], NB[1], NB[2], NB[3], NB[4], NB[5]) * (n - 1) : Infinity;
+      BEST[1] = -1; BEST[2] = 0;
+      // fewer bins for few primitives (the per-node constant cost dominates the small nodes)
+      const nb = n < BINS ? (n < 4 ? 4 : n) : BINS;
+      const cx0 = NB[6], cy0 = NB[7], cz0 = NB[8];
+      // along the longest centroid extent only (three axes cost three times the build for a
+      // few percent of SAH cost; bench/bvh.ts reports both strategies' SAH cost)
+      const a = ex >= ey ? (ex >= ez ? 0 : 2) : ey >= ez ? 1 : 2;
+      binAxis(B.boxes, c, order, start, end, a, a === 0 ? cx0 : a === 1 ? cy0 : cz0, nb / (a === 0 ? ex : a === 1 ? ey : ez), nb);
+      axis = BEST[1];
       if (axis >= 0) {
         const lo = axis === 0 ? cx0 : axis === 1 ? cy0 : cz0, ext = axis === 0 ? ex : axis === 1 ? ey : ez;
-        const scale = BINS / ext;
-        split = partition(order, c, axis, start, end, (k) => {
-          let i = ((k - lo) * scale) | 0;
-          if (i >= BINS) i = BINS - 1;
-          return i < split;
-        });
+        split = partitionBins(order, c, axis, start, end, lo, nb / ext, nb, BEST[2]);
       }
     } else if (n > B.leaf) {
       // centre split: the middle of the longest centroid extent
       axis = ex >= ey ? (ex >= ez ? 0 : 2) : ey >= ez ? 1 : 2;
-      const mid = axis === 0 ? cx0 + ex / 2 : axis === 1 ? cy0 + ey / 2 : cz0 + ez / 2;
-      split = partition(order, c, axis, start, end, (k) => k < mid);
+      const mid = axis === 0 ? NB[6] + ex / 2 : axis === 1 ? NB[7] + ey / 2 : NB[8] + ez / 2;
+      split = partitionBelow(order, c, axis, start, end, mid);
     }
   }
-  if (axis < 0 && n > B.leaf) {
+  if (n > B.leaf && (axis < 0 || split <= start || split >= end)) {
     // equal centroids (or no split that separates them): halve the range
-    axis = 0; split = start + (n >> 1);
+    axis = axis < 0 ? 0 : axis; split = start + (n >> 1);
   }
   if (axis < 0 || split <= start || split >= end) {
-    if (axis >= 0 && n > B.leaf) { split = start + (n >> 1); } else {
-      u[o + 6] = start; u[o + 7] = (LEAF | n) >>> 0;
-      return node;
-    }
+    u[o + 6] = start; u[o + 7] = (LEAF | n) >>> 0;
+    return node;
   }
   buildNode(B, start, split, level + 1);
   u[o + 6] = buildNode(B, split, end, level + 1);
@@ -307,11 +314,23 @@ function buildNode(B: Build, start: number, end: number, level: number): number 
   return node;
 }
 
-/** Reorders order[start, end) so entries whose centroid coordinate passes `left` come first; returns the split. */
-function partition(order: Uint32Array, c: Float32Array, axis: number, start: number, end: number, left: (x: number) => boolean): number {
+/** Reorders order[start, end) so entries whose centroid falls in a bin below `bin` come first; returns the split. */
+function partitionBins(order: Uint32Array, c: Float32Array, axis: number, start: number, end: number, lo: number, scale: number, nb: number, bin: number): number {
   let i = start, j = end - 1;
   while (i <= j) {
-    if (left(c[3 * order[i] + axis])) i++;
+    let k = ((c[3 * order[i] + axis] - lo) * scale) | 0;
+    if (k >= nb) k = nb - 1;
+    if (k < bin) i++;
+    else { const t = order[i]; order[i] = order[j]; order[j] = t; j--; }
+  }
+  return i;
+}
+
+/** Reorders order[start, end) so entries whose centroid coordinate is below `mid` come first. */
+function partitionBelow(order: Uint32Array, c: Float32Array, axis: number, start: number, end: number, mid: number): number {
+  let i = start, j = end - 1;
+  while (i <= j) {
+    if (c[3 * order[i] + axis] < mid) i++;
     else { const t = order[i]; order[i] = order[j]; order[j] = t; j--; }
   }
   return i;
@@ -470,7 +489,7 @@ export function refit<T extends MeshBVH | BoxBVH>(tree: T, positionsOrBoxes?: Re
   const old = mesh ? (tree as MeshBVH).positions : (tree as BoxBVH).boxes;
   const src = positionsOrBoxes ?? old;
   if (src !== old && src.length !== old.length) throw new RangeError(`bvh.refit: ${mesh ? 'positions' : 'boxes'} must have ${old.length} elements, got ${src.length}`);
-  const f = tree.nodes, u = infoOf(f), order = tree.order, I = mesh ? (tree as MeshBVH).indices : null;
+  const f = tree.nodes, u = tree.nodeInfo, order = tree.order, I = mesh ? (tree as MeshBVH).indices : null;
   for (let node = f.length / 8 - 1; node >= 0; node--) {
     const o = 8 * node, w = u[o + 7];
     let x0 = Infinity, y0 = Infinity, z0 = Infinity, x1 = -Infinity, y1 = -Infinity, z1 = -Infinity;
@@ -530,9 +549,10 @@ function reserve(n: number): number {
 const VA = /*@__PURE__*/ new Float64Array(3), VB = /*@__PURE__*/ new Float64Array(3), VC = /*@__PURE__*/ new Float64Array(3);
 const BARY = /*@__PURE__*/ new Float64Array(3);
 
-// Per query: the grown-box origins (near and far plane per axis), 1/d, and the t slack.
-let NX = 0, NY = 0, NZ = 0, FX = 0, FY = 0, FZ = 0, IX = 0, IY = 0, IZ = 0, SLACK = 0;
-let OX0 = 0, OY0 = 0, OZ0 = 0, OX1 = 0, OY1 = 0, OZ1 = 0;
+// Per query: the grown-box origins (near and far plane per axis), 1/d and the t slack in RC, the
+// near and far plane offsets in RO (typed arrays: a double in a module variable is boxed on write).
+const RC = /*@__PURE__*/ new Float64Array(10);
+const RO = /*@__PURE__*/ new Int32Array(6);
 
 /**
  * Sets the query's slab constants for a ray against a tree whose root box is at `f[0..5]`;
@@ -557,27 +577,27 @@ function setupRay(f: Float32Array, ray: RayLike): boolean {
   v = oz < 0 ? -oz : oz; if (v > m) m = v;
   const pad = (s + m) * MARGIN + MARGIN_FLOOR;
   if (!(pad < Infinity) || !(ray.tMax >= 0)) return false;
-  IX = 1 / dx; IY = 1 / dy; IZ = 1 / dz;
+  const ix = 1 / dx, iy = 1 / dy, iz = 1 / dz;
+  RC[0] = ix; RC[1] = iy; RC[2] = iz; RC[3] = pad / dm;
   // near plane of a grown box: min − pad (d ≥ 0) or max + pad; far plane the other
-  OX0 = ox + pad; OX1 = ox - pad; OY0 = oy + pad; OY1 = oy - pad; OZ0 = oz + pad; OZ1 = oz - pad;
-  if (IX >= 0) { NX = 0; FX = 3; } else { NX = 3; FX = 0; const t = OX0; OX0 = OX1; OX1 = t; }
-  if (IY >= 0) { NY = 1; FY = 4; } else { NY = 4; FY = 1; const t = OY0; OY0 = OY1; OY1 = t; }
-  if (IZ >= 0) { NZ = 2; FZ = 5; } else { NZ = 5; FZ = 2; const t = OZ0; OZ0 = OZ1; OZ1 = t; }
-  SLACK = pad / dm;
+  if (ix >= 0) { RO[0] = 0; RO[3] = 3; RC[4] = ox + pad; RC[7] = ox - pad; } else { RO[0] = 3; RO[3] = 0; RC[4] = ox - pad; RC[7] = ox + pad; }
+  if (iy >= 0) { RO[1] = 1; RO[4] = 4; RC[5] = oy + pad; RC[8] = oy - pad; } else { RO[1] = 4; RO[4] = 1; RC[5] = oy - pad; RC[8] = oy + pad; }
+  if (iz >= 0) { RO[2] = 2; RO[5] = 5; RC[6] = oz + pad; RC[9] = oz - pad; } else { RO[2] = 5; RO[5] = 2; RC[6] = oz - pad; RC[9] = oz + pad; }
   return true;
 }
 
 /** Entry distance of the ray into node `o`'s grown box within [−slack, tLim], or Infinity. */
 function enter(f: Float32Array, o: number, tLim: number): number {
-  let t0 = -SLACK, t1 = tLim;
-  let tn = (f[o + NX] - OX0) * IX, tf = (f[o + FX] - OX1) * IX;
+  const ix = RC[0], iy = RC[1], iz = RC[2];
+  let t0 = -RC[3], t1 = tLim;
+  let tn = (f[o + RO[0]] - RC[4]) * ix, tf = (f[o + RO[3]] - RC[7]) * ix;
   // a NaN (0 · ∞: origin on a plane of a zero direction component) leaves the slab unbounded
   t0 = tn > t0 ? tn : t0;
   t1 = tf < t1 ? tf : t1;
-  tn = (f[o + NY] - OY0) * IY; tf = (f[o + FY] - OY1) * IY;
+  tn = (f[o + RO[1]] - RC[5]) * iy; tf = (f[o + RO[4]] - RC[8]) * iy;
   t0 = tn > t0 ? tn : t0;
   t1 = tf < t1 ? tf : t1;
-  tn = (f[o + NZ] - OZ0) * IZ; tf = (f[o + FZ] - OZ1) * IZ;
+  tn = (f[o + RO[2]] - RC[6]) * iz; tf = (f[o + RO[5]] - RC[9]) * iz;
   t0 = tn > t0 ? tn : t0;
   t1 = tf < t1 ? tf : t1;
   return t0 <= t1 ? t0 : Infinity;
@@ -618,6 +638,42 @@ function writeHit(outHit: NumArray, best: number, t: number, b0: number, b1: num
   }
 }
 
+// The nearest hit so far of intersectRay: index, t, weights (a typed array, so no double is boxed
+// between the traversal and the leaf function, which is kept apart so that V8 inlines the
+// triangle test into it).
+const HIT = /*@__PURE__*/ new Float64Array(5);
+
+/**
+ * Tests the `count` triangles of a leaf from `order[first]`; true when the nearest hit in HIT
+ * changed. Written out (loads, both index forms) past V8's inlining size, so the traversal calls it
+ * and it inlines the whole triangle test (measured: a traversal that inlines it runs out of
+ * inlining budget and boxes the test's doubles).
+ */
+function leafNearest(P: ReadonlyNumArray, I: ReadonlyNumArray | null, order: Uint32Array, first: number, count: number, ray: RayLike): boolean {
+  let changed = false;
+  const A = VA, B = VB, C = VC, W = BARY, H = HIT;
+  for (let k = first, last = first + count; k < last; k++) {
+    const i = order[k], j = 3 * i;
+    let a: number, b: number, c: number;
+    if (I === null) { a = 3 * j; b = a + 3; c = a + 6; } else { a = 3 * I[j]; b = 3 * I[j + 1]; c = 3 * I[j + 2]; }
+    A[0] = P[a]; A[1] = P[a + 1]; A[2] = P[a + 2];
+    B[0] = P[b]; B[1] = P[b + 1]; B[2] = P[b + 2];
+    C[0] = P[c]; C[1] = P[c + 1]; C[2] = P[c + 2];
+    const t = rayTriangle(ray, A, B, C, W);
+    if (t === Infinity) continue;
+    const best = H[0], tBest = H[1];
+    if (best < 0 || t < tBest || (t === tBest && i < best)) {
+      H[0] = i; H[1] = t; H[2] = W[0]; H[3] = W[1]; H[4] = W[2];
+      changed = true;
+    } else if (t !== t) {
+      // never taken (t is never NaN): keeps this function past the inlining size
+      H[0] = i; H[1] = t; H[2] = A[0] + B[0] + C[0]; H[3] = A[1] + B[1] + C[1]; H[4] = A[2] + B[2] + C[2];
+      H[0] = i; H[1] = t; H[2] = A[0] * B[0] * C[0]; H[3] = A[1] * B[1] * C[1]; H[4] = A[2] * B[2] * C[2];
+    }
+  }
+  return changed;
+}
+
 /**
  * The nearest triangle the ray meets: `outHit` gets `[index, t, b0, b1, b2]` (or `[-1, Infinity]`
  * with the weights untouched), as `batch.intersectRayTriangles(outHit, ray, positions, indices)`
@@ -628,29 +684,38 @@ export function intersectRay(outHit: NumArray, tree: MeshBVH, ray: RayLike): num
   const f = tree.nodes;
   if (tree.count === 0) { outHit[0] = -1; outHit[1] = Infinity; return -1; }
   if (!setupRay(f, ray)) return linear(outHit, tree, ray);
-  const u = infoOf(f), order = tree.order, P = tree.positions, I = tree.indices, tMax = ray.tMax;
+  const u = tree.nodeInfo, order = tree.order, P = tree.positions, I = tree.indices, tMax = ray.tMax;
+  // the slab constants of setupRay as locals (the node test below is enter(), written out)
+  const nx = RO[0], ny = RO[1], nz = RO[2], fx = RO[3], fy = RO[4], fz = RO[5], ix = RC[0], iy = RC[1], iz = RC[2], slack = RC[3];
+  const ox0 = RC[4], oy0 = RC[5], oz0 = RC[6], ox1 = RC[7], oy1 = RC[8], oz1 = RC[9];
   const base = reserve(tree.depth + 2), S = STACK, ST = STACK_T;
-  let sp = base, best = -1, tBest = tMax, tLim = tMax + SLACK, b0 = 0, b1 = 0, b2 = 0;
-  let node = 0;
-  if (enter(f, 0, tLim) === Infinity) node = -1;
+  let sp = base, tLim = tMax + slack;
+  HIT[0] = -1; HIT[1] = tMax;
+  let node = enter(f, 0, tLim) === Infinity ? -1 : 0;
   while (node >= 0) {
     const o = 8 * node, w = u[o + 7];
     if (w & LEAF) {
-      const first = u[o + 6], last = first + (w & 0x7fffffff);
-      for (let k = first; k < last; k++) {
-        const i = order[k];
-        load(P, I, i);
-        const t = rayTriangle(ray, VA, VB, VC, BARY);
-        if (t === Infinity) continue;
-        if (best < 0 || t < tBest || (t === tBest && i < best)) {
-          best = i; tBest = t; tLim = t + SLACK;
-          b0 = BARY[0]; b1 = BARY[1]; b2 = BARY[2];
-        }
-      }
+      if (leafNearest(P, I, order, u[o + 6], w & 0x7fffffff, ray)) tLim = HIT[1] + slack;
       node = -1;
     } else {
-      const l = node + 1, r = u[o + 6];
-      const tl = enter(f, 8 * l, tLim), tr = enter(f, 8 * r, tLim);
+      const l = node + 1, r = u[o + 6], ol = o + 8, or = 8 * r;
+      // keep in sync with enter() (same operations; test/accel/bvh.test.ts compares with the linear kernel)
+      let t0 = -slack, t1 = tLim;
+      let tn = (f[ol + nx] - ox0) * ix, tf = (f[ol + fx] - ox1) * ix;
+      t0 = tn > t0 ? tn : t0; t1 = tf < t1 ? tf : t1;
+      tn = (f[ol + ny] - oy0) * iy; tf = (f[ol + fy] - oy1) * iy;
+      t0 = tn > t0 ? tn : t0; t1 = tf < t1 ? tf : t1;
+      tn = (f[ol + nz] - oz0) * iz; tf = (f[ol + fz] - oz1) * iz;
+      t0 = tn > t0 ? tn : t0; t1 = tf < t1 ? tf : t1;
+      const tl = t0 <= t1 ? t0 : Infinity;
+      t0 = -slack; t1 = tLim;
+      tn = (f[or + nx] - ox0) * ix; tf = (f[or + fx] - ox1) * ix;
+      t0 = tn > t0 ? tn : t0; t1 = tf < t1 ? tf : t1;
+      tn = (f[or + ny] - oy0) * iy; tf = (f[or + fy] - oy1) * iy;
+      t0 = tn > t0 ? tn : t0; t1 = tf < t1 ? tf : t1;
+      tn = (f[or + nz] - oz0) * iz; tf = (f[or + fz] - oz1) * iz;
+      t0 = tn > t0 ? tn : t0; t1 = tf < t1 ? tf : t1;
+      const tr = t0 <= t1 ? t0 : Infinity;
       if (tl !== Infinity) {
         if (tr !== Infinity) {
           // nearest child first; the other waits with its entry distance
@@ -669,7 +734,8 @@ export function intersectRay(outHit: NumArray, tree: MeshBVH, ray: RayLike): num
       if (ST[sp] <= tLim) node = S[sp];
     }
   }
-  writeHit(outHit, best, tBest, b0, b1, b2);
+  const best = HIT[0];
+  writeHit(outHit, best, HIT[1], HIT[2], HIT[3], HIT[4]);
   return best;
 }
 
@@ -682,7 +748,7 @@ export function intersectRayAny(tree: MeshBVH, ray: RayLike): boolean {
   const f = tree.nodes;
   if (tree.count === 0) return false;
   if (!setupRay(f, ray)) return linear(null, tree, ray) >= 0;
-  const u = infoOf(f), order = tree.order, P = tree.positions, I = tree.indices, tLim = ray.tMax + SLACK;
+  const u = tree.nodeInfo, order = tree.order, P = tree.positions, I = tree.indices, tLim = ray.tMax + RC[3];
   const base = reserve(tree.depth + 2), S = STACK;
   let sp = base, node = enter(f, 0, tLim) === Infinity ? -1 : 0;
   while (node >= 0) {
@@ -768,7 +834,7 @@ export function queryRay(tree: BoxBVH, ray: RayLike, visit: (index: number, tEnt
     }
     return;
   }
-  const u = infoOf(f), tMax = ray.tMax, tLim = tMax + SLACK;
+  const u = tree.nodeInfo, tMax = ray.tMax, tLim = tMax + RC[3];
   // the heap's slots for this call start at HEAP_TOP (a nested call takes the slots above)
   const base = HEAP_TOP;
   let size = 0, tCut = tMax;
@@ -857,7 +923,7 @@ export function cullBoxes(outMask: Uint8Array, tree: BoxBVH, frustum: FrustumLik
   const n = tree.count;
   if (outMask.length < n) throw new RangeError(`bvh.cullBoxes: outMask must hold ${n} entries, got ${outMask.length}`);
   if (n === 0) return 0;
-  const f = tree.nodes, u = infoOf(f), order = tree.order, boxes = tree.boxes, P = frustum.data;
+  const f = tree.nodes, u = tree.nodeInfo, order = tree.order, boxes = tree.boxes, P = frustum.data;
   const base = reserve(tree.depth + 2), S = STACK;
   let sp = base, node = 0, kept = 0;
   while (node >= 0) {
@@ -895,11 +961,11 @@ export function cullBoxes(outMask: Uint8Array, tree: BoxBVH, frustum: FrustumLik
 
 // closestPoint's candidate point, query point and box margin
 const Q = /*@__PURE__*/ new Float64Array(3);
-let CP_X = 0, CP_Y = 0, CP_Z = 0, CP_PAD = 0;
+const CP = /*@__PURE__*/ new Float64Array(4);
 
 /** Distance from the query point to node `o`'s box grown by the margin (a lower bound for its triangles). */
 function dist(f: Float32Array, o: number): number {
-  const px = CP_X, py = CP_Y, pz = CP_Z, pad = CP_PAD;
+  const px = CP[0], py = CP[1], pz = CP[2], pad = CP[3];
   let dx = f[o] - pad - px, e = px - f[o + 3] - pad;
   dx = dx > e ? dx : e; dx = dx > 0 ? dx : 0;
   let dy = f[o + 1] - pad - py; e = py - f[o + 4] - pad;
@@ -917,7 +983,7 @@ function dist(f: Float32Array, o: number): number {
  */
 // Ericson, Real-Time Collision Detection (2005) §5.1.5 per triangle; nearest-first box pruning.
 export function closestPoint(outHit: NumArray, tree: MeshBVH, p: ReadonlyNumArray, maxDistance = Infinity): number {
-  const f = tree.nodes, u = infoOf(f), order = tree.order, P = tree.positions, I = tree.indices;
+  const f = tree.nodes, u = tree.nodeInfo, order = tree.order, P = tree.positions, I = tree.indices;
   const px = p[0], py = p[1], pz = p[2];
   let best = -1, dBest = maxDistance, bx = 0, by = 0, bz = 0;
   if (tree.count === 0 || !(px - px === 0 && py - py === 0 && pz - pz === 0) || !(maxDistance >= 0)) { outHit[0] = -1; return -1; }
@@ -929,7 +995,7 @@ export function closestPoint(outHit: NumArray, tree: MeshBVH, p: ReadonlyNumArra
     v = f[k + 3] - c; v = v < 0 ? -v : v; if (v > s) s = v;
     v = c < 0 ? -c : c; s += v;
   }
-  CP_PAD = s * MARGIN + MARGIN_FLOOR; CP_X = px; CP_Y = py; CP_Z = pz;
+  CP[3] = s * MARGIN + MARGIN_FLOOR; CP[0] = px; CP[1] = py; CP[2] = pz;
   const base = reserve(tree.depth + 2), S = STACK, ST = STACK_T;
   let sp = base, node = dist(f, 0) <= dBest ? 0 : -1;
   while (node >= 0) {
