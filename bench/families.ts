@@ -14,6 +14,7 @@ import { depthFamily } from './depth.js';
 import { triangleFamily } from './triangle.js';
 import { simdFamily } from './simd.js';
 import { cullingFamily } from './culling.js';
+import { bvhFamily } from './bvh.js';
 
 export const FAMILIES: readonly Family[] = [
   vec3Family,
@@ -30,4 +31,5 @@ export const FAMILIES: readonly Family[] = [
   depthFamily,
   cullingFamily,
   triangleFamily,
+  bvhFamily,
 ];

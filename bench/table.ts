@@ -111,6 +111,33 @@ export const TARGETS: Target[] = [
     den: { op: 'batch.cullBoxes', lib: 'three' },
     max: 0.5,
   },
+  // scenes: raymath/bvh against three-mesh-bvh (CENTER, indirect: true) and the linear kernel
+  ...(['10^5', '10^6'] as const).flatMap((n): Target[] => [
+    {
+      label: `${n} triangles: bvh build (SAH) vs three-mesh-bvh CENTER build`,
+      num: { op: `bvh build ${n}`, lib: 'raymath', method: 'bvh.fromTriangles (SAH)' },
+      den: { op: `bvh build ${n}`, lib: 'three' },
+      max: 1.0,
+    },
+    {
+      label: `${n} triangles, random rays: bvh.intersectRay vs three-mesh-bvh raycastFirst`,
+      num: { op: `bvh nearest hit, random rays ${n}`, lib: 'raymath', method: 'bvh.intersectRay (SAH)' },
+      den: { op: `bvh nearest hit, random rays ${n}`, lib: 'three' },
+      max: 0.5,
+    },
+  ]),
+  {
+    label: '10^5 triangles, camera rays: bvh.intersectRay vs three-mesh-bvh raycastFirst',
+    num: { op: 'bvh nearest hit, camera rays 10^5', lib: 'raymath', method: 'bvh.intersectRay (SAH)' },
+    den: { op: 'bvh nearest hit, camera rays 10^5', lib: 'three' },
+    max: 0.5,
+  },
+  {
+    label: '10^5 boxes, about 5 % kept: bvh.cullBoxes vs batch.cullBoxes',
+    num: { op: 'bvh cullBoxes 10^5 boxes', lib: 'raymath', method: 'bvh.cullBoxes' },
+    den: { op: 'bvh cullBoxes 10^5 boxes', lib: 'raymath', method: 'batch.cullBoxes' },
+    max: 0.1,
+  },
 ];
 
 export interface TargetResult {
