@@ -78,7 +78,7 @@ export function randomRays(rng: Rng, m: Mesh, n: number): BenchRay[] {
   return out;
 }
 
-/** A side×side grid of rays through a pinhole at 2.5 radii from the centre, 50° field of view. */
+/** A side×side grid of rays through a pinhole at 2.5 radii from the centre, 30° field of view. */
 export function cameraRays(m: Mesh, side: number): BenchRay[] {
   const { c, r } = bounds(m);
   const eye = [c[0] + 0.3 * r, c[1] + 0.5 * r, c[2] + 2.5 * r];
@@ -88,7 +88,7 @@ export function cameraRays(m: Mesh, side: number): BenchRay[] {
   const rl = Math.hypot(right[0], right[1], right[2]);
   right = right.map((x) => x / rl);
   const up = [right[1] * fw[2] - right[2] * fw[1], right[2] * fw[0] - right[0] * fw[2], right[0] * fw[1] - right[1] * fw[0]];
-  const s = Math.tan((50 * Math.PI) / 360), out: BenchRay[] = [];
+  const s = Math.tan((30 * Math.PI) / 360), out: BenchRay[] = [];
   for (let j = 0; j < side; j++) for (let i = 0; i < side; i++) {
     const x = ((i + 0.5) / side) * 2 - 1, y = ((j + 0.5) / side) * 2 - 1;
     const d = [0, 1, 2].map((k) => fw[k] + s * (x * right[k] + y * up[k])), l = Math.hypot(d[0], d[1], d[2]);

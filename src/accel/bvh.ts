@@ -51,6 +51,7 @@ const MARGIN = 2 ** -36;
 const MARGIN_FLOOR = 1e-300;
 // Beyond these direction sizes the triangle test's shear is no longer within a few ulps: linear loop.
 const D_SMALL = 2 ** -500, D_LARGE = 2 ** 500;
+const NEAR_MARGIN = 2 ** -40;
 
 // --- Outward rounding to float32 -------------------------------------------------------------
 
@@ -551,7 +552,7 @@ const BARY = /*@__PURE__*/ new Float64Array(3);
 
 // Per query: the grown-box origins (near and far plane per axis), 1/d and the t slack in RC, the
 // near and far plane offsets in RO (typed arrays: a double in a module variable is boxed on write).
-const RC = /*@__PURE__*/ new Float64Array(10);
+const RC = /*@__PURE__*/ new Float64Array(11);
 const RO = /*@__PURE__*/ new Int32Array(6);
 
 /**
@@ -579,6 +580,10 @@ function setupRay(f: Float32Array, ray: RayLike): boolean {
   if (!(pad < Infinity) || !(ray.tMax >= 0)) return false;
   const ix = 1 / dx, iy = 1 / dy, iz = 1 / dz;
   RC[0] = ix; RC[1] = iy; RC[2] = iz; RC[3] = pad / dm;
+  // behind the origin, also the window in which the triangle test rounds a negative t to 0: its
+  // error bound grows like 1/|d|², so a short direction widens the walk behind the origin rather
+  // than miss a hit (test/accel/bvh.test.ts: origins on triangles, directions scaled down)
+  RC[10] = pad / dm + ((s + m) * NEAR_MARGIN) / (dm * dm);
   // near plane of a grown box: min − pad (d ≥ 0) or max + pad; far plane the other
   if (ix >= 0) { RO[0] = 0; RO[3] = 3; RC[4] = ox + pad; RC[7] = ox - pad; } else { RO[0] = 3; RO[3] = 0; RC[4] = ox - pad; RC[7] = ox + pad; }
   if (iy >= 0) { RO[1] = 1; RO[4] = 4; RC[5] = oy + pad; RC[8] = oy - pad; } else { RO[1] = 4; RO[4] = 1; RC[5] = oy - pad; RC[8] = oy + pad; }
@@ -589,7 +594,7 @@ function setupRay(f: Float32Array, ray: RayLike): boolean {
 /** Entry distance of the ray into node `o`'s grown box within [−slack, tLim], or Infinity. */
 function enter(f: Float32Array, o: number, tLim: number): number {
   const ix = RC[0], iy = RC[1], iz = RC[2];
-  let t0 = -RC[3], t1 = tLim;
+  let t0 = -RC[10], t1 = tLim;
   let tn = (f[o + RO[0]] - RC[4]) * ix, tf = (f[o + RO[3]] - RC[7]) * ix;
   // a NaN (0 · ∞: origin on a plane of a zero direction component) leaves the slab unbounded
   t0 = tn > t0 ? tn : t0;
@@ -686,7 +691,7 @@ export function intersectRay(outHit: NumArray, tree: MeshBVH, ray: RayLike): num
   if (!setupRay(f, ray)) return linear(outHit, tree, ray);
   const u = tree.nodeInfo, order = tree.order, P = tree.positions, I = tree.indices, tMax = ray.tMax;
   // the slab constants of setupRay as locals (the node test below is enter(), written out)
-  const nx = RO[0], ny = RO[1], nz = RO[2], fx = RO[3], fy = RO[4], fz = RO[5], ix = RC[0], iy = RC[1], iz = RC[2], slack = RC[3];
+  const nx = RO[0], ny = RO[1], nz = RO[2], fx = RO[3], fy = RO[4], fz = RO[5], ix = RC[0], iy = RC[1], iz = RC[2], slack = RC[3], behind = -RC[10];
   const ox0 = RC[4], oy0 = RC[5], oz0 = RC[6], ox1 = RC[7], oy1 = RC[8], oz1 = RC[9];
   const base = reserve(tree.depth + 2), S = STACK, ST = STACK_T;
   let sp = base, tLim = tMax + slack;
@@ -700,7 +705,7 @@ export function intersectRay(outHit: NumArray, tree: MeshBVH, ray: RayLike): num
     } else {
       const l = node + 1, r = u[o + 6], ol = o + 8, or = 8 * r;
       // keep in sync with enter() (same operations; test/accel/bvh.test.ts compares with the linear kernel)
-      let t0 = -slack, t1 = tLim;
+      let t0 = behind, t1 = tLim;
       let tn = (f[ol + nx] - ox0) * ix, tf = (f[ol + fx] - ox1) * ix;
       t0 = tn > t0 ? tn : t0; t1 = tf < t1 ? tf : t1;
       tn = (f[ol + ny] - oy0) * iy; tf = (f[ol + fy] - oy1) * iy;
@@ -708,7 +713,7 @@ export function intersectRay(outHit: NumArray, tree: MeshBVH, ray: RayLike): num
       tn = (f[ol + nz] - oz0) * iz; tf = (f[ol + fz] - oz1) * iz;
       t0 = tn > t0 ? tn : t0; t1 = tf < t1 ? tf : t1;
       const tl = t0 <= t1 ? t0 : Infinity;
-      t0 = -slack; t1 = tLim;
+      t0 = behind; t1 = tLim;
       tn = (f[or + nx] - ox0) * ix; tf = (f[or + fx] - ox1) * ix;
       t0 = tn > t0 ? tn : t0; t1 = tf < t1 ? tf : t1;
       tn = (f[or + ny] - oy0) * iy; tf = (f[or + fy] - oy1) * iy;

@@ -166,6 +166,31 @@ describe('bvh.intersectRay', { timeout: 120_000 }, () => {
     }
   });
 
+  it('origins on triangles with directions in and near their planes, scaled from 1 to 1e-30: equal to the linear kernel (its t rounded to 0 included)', () => {
+    const rng = new Rng(99);
+    let zeros = 0;
+    for (const m of [icosphere(2), farGrid(12, 12), icosphere(2, 1, [1e5, 2e4, -3e4])]) {
+      const trees = [bvh.fromTriangles(m.positions, m.indices), bvh.fromTriangles(m.positions, m.indices, { strategy: 'center', maxLeafSize: 1 })];
+      const P = m.positions, I = m.indices, n = I.length / 3;
+      for (const scale of [1, 1e-6, 1e-9, 1e-12, 1e-20, 1e-30, 1e9]) {
+        for (let q = 0; q < 300; q++) {
+          const t = rng.int(n), v = [0, 1, 2].map((k) => 3 * I[3 * t + k]);
+          const w = [rng.next(), rng.next(), rng.next()], sw = w[0] + w[1] + w[2];
+          const o = Float32Array.from([0, 1, 2].map((k) => (w[0] * P[v[0] + k] + w[1] * P[v[1] + k] + w[2] * P[v[2] + k]) / sw));
+          const e1 = [0, 1, 2].map((k) => P[v[1] + k] - P[v[0] + k]), e2 = [0, 1, 2].map((k) => P[v[2] + k] - P[v[0] + k]);
+          const nrm = [e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]], dn = Math.hypot(nrm[0], nrm[1], nrm[2]);
+          const u = rng.unitVec3(), eps = 10 ** -rng.range(0, 9) * (rng.next() < 0.5 ? -1 : 1);
+          const d = q % 3 === 0 ? Array.from(u) : [0, 1, 2].map((k) => e1[k] * u[0] + e2[k] * u[1] + (eps * nrm[k]) / dn);
+          const r = { origin: o, direction: Float32Array.from(d.map((x) => x * scale)), tMax: q % 5 === 0 ? 0 : Infinity };
+          const want = linear(r, m);
+          if (want[1] === 0) zeros++;
+          for (const tree of trees) expect(viaTree(r, tree)).toEqual(want);
+        }
+      }
+    }
+    expect(zeros).toBeGreaterThan(500);
+  });
+
   it('indices omitted means consecutive vertex triples; an empty mesh misses', () => {
     const m = icosphere(2);
     const flat = new Float32Array(m.indices.length * 3);
