@@ -160,10 +160,13 @@ function checkOptions(where: string, options: BVHOptions | undefined): { sah: bo
 // --- Build ----------------------------------------------------------------------------------------
 
 const BINS = 16;
+// Nodes of at most this many primitives take the centre split even in an SAH build: binning them
+// is most of the build's time for little SAH cost (the bvh bench family reports both).
+const SAH_MIN = 16;
 
 interface Build {
-  boxes: Float32Array; // per primitive, outward-rounded float32 bounds
-  cent: Float32Array; // per primitive, float32 centroid
+  boxes: Float32Array; // per slot of `order`, its primitive's outward-rounded float32 bounds (moved with it)
+  cent: Float32Array; // per slot, its primitive's float32 centroid
   order: Uint32Array;
   nodes: Float32Array;
   info: Uint32Array;
@@ -195,7 +198,7 @@ function nodeBounds(bx: Float32Array, c: Float32Array, order: Uint32Array, start
   let x0 = Infinity, y0 = Infinity, z0 = Infinity, x1 = -Infinity, y1 = -Infinity, z1 = -Infinity;
   let cx0 = Infinity, cy0 = Infinity, cz0 = Infinity, cx1 = -Infinity, cy1 = -Infinity, cz1 = -Infinity;
   for (let k = start; k < end; k++) {
-    const p = order[k], b = 6 * p, q = 3 * p;
+    const b = 6 * k, q = 3 * k;
     let v = bx[b];
     if (v < x0) x0 = v;
     v = bx[b + 1]; if (v < y0) y0 = v;
@@ -224,11 +227,10 @@ function binAxis(bx: Float32Array, c: Float32Array, order: Uint32Array, start: n
     BIN_B[g + 3] = -Infinity; BIN_B[g + 4] = -Infinity; BIN_B[g + 5] = -Infinity;
   }
   for (let k = start; k < end; k++) {
-    const p = order[k];
-    let i = ((c[3 * p + a] - lo) * scale) | 0;
+    let i = ((c[3 * k + a] - lo) * scale) | 0;
     if (i >= nb) i = nb - 1;
     BIN_N[i]++;
-    const b = 6 * p, g = 6 * i;
+    const b = 6 * k, g = 6 * i;
     let v = bx[b];
     if (v < BIN_B[g]) BIN_B[g] = v;
     v = bx[b + 1]; if (v < BIN_B[g + 1]) BIN_B[g + 1] = v;
@@ -278,7 +280,7 @@ function buildNode(B: Build, start: number, end: number, level: number): number 
   const ex = NB[9] - NB[6], ey = NB[10] - NB[7], ez = NB[11] - NB[8];
   let axis = -1, split = 0;
   if (n > 1 && (ex > 0 || ey > 0 || ez > 0)) {
-    if (B.sah) {
+    if (B.sah && n > SAH_MIN) {
       // binned SAH (Wald 2007): cost A_l·N_l + A_r·N_r against the leaf's A·(N − 1)
       BEST[0] = n <= B.leaf ? halfArea(NB[0], NB[1], NB[2], NB[3], NB[4], NB[5]) * (n - 1) : Infinity;
       BEST[1] = -1; BEST[2] = 0;
@@ -292,13 +294,13 @@ function buildNode(B: Build, start: number, end: number, level: number): number 
       axis = BEST[1];
       if (axis >= 0) {
         const lo = axis === 0 ? cx0 : axis === 1 ? cy0 : cz0, ext = axis === 0 ? ex : axis === 1 ? ey : ez;
-        split = partitionBins(order, c, axis, start, end, lo, nb / ext, nb, BEST[2]);
+        split = partitionBins(order, B.boxes, c, axis, start, end, lo, nb / ext, nb, BEST[2]);
       }
     } else if (n > B.leaf) {
       // centre split: the middle of the longest centroid extent
       axis = ex >= ey ? (ex >= ez ? 0 : 2) : ey >= ez ? 1 : 2;
       const mid = axis === 0 ? NB[6] + ex / 2 : axis === 1 ? NB[7] + ey / 2 : NB[8] + ez / 2;
-      split = partitionBelow(order, c, axis, start, end, mid);
+      split = partitionBelow(order, B.boxes, c, axis, start, end, mid);
     }
   }
   if (n > B.leaf && (axis < 0 || split <= start || split >= end)) {
@@ -315,24 +317,41 @@ function buildNode(B: Build, start: number, end: number, level: number): number 
   return node;
 }
 
-/** Reorders order[start, end) so entries whose centroid falls in a bin below `bin` come first; returns the split. */
-function partitionBins(order: Uint32Array, c: Float32Array, axis: number, start: number, end: number, lo: number, scale: number, nb: number, bin: number): number {
+/** Swaps slots i and j of the build: the primitive index, its box and its centroid. */
+function swapSlots(order: Uint32Array, bx: Float32Array, c: Float32Array, i: number, j: number): void {
+  const t = order[i]; order[i] = order[j]; order[j] = t;
+  let x: number;
+  const a = 6 * i, b = 6 * j;
+  x = bx[a]; bx[a] = bx[b]; bx[b] = x;
+  x = bx[a + 1]; bx[a + 1] = bx[b + 1]; bx[b + 1] = x;
+  x = bx[a + 2]; bx[a + 2] = bx[b + 2]; bx[b + 2] = x;
+  x = bx[a + 3]; bx[a + 3] = bx[b + 3]; bx[b + 3] = x;
+  x = bx[a + 4]; bx[a + 4] = bx[b + 4]; bx[b + 4] = x;
+  x = bx[a + 5]; bx[a + 5] = bx[b + 5]; bx[b + 5] = x;
+  const p = 3 * i, q = 3 * j;
+  x = c[p]; c[p] = c[q]; c[q] = x;
+  x = c[p + 1]; c[p + 1] = c[q + 1]; c[q + 1] = x;
+  x = c[p + 2]; c[p + 2] = c[q + 2]; c[q + 2] = x;
+}
+
+/** Reorders slots [start, end) so those whose centroid falls in a bin below `bin` come first; returns the split. */
+function partitionBins(order: Uint32Array, bx: Float32Array, c: Float32Array, axis: number, start: number, end: number, lo: number, scale: number, nb: number, bin: number): number {
   let i = start, j = end - 1;
   while (i <= j) {
-    let k = ((c[3 * order[i] + axis] - lo) * scale) | 0;
+    let k = ((c[3 * i + axis] - lo) * scale) | 0;
     if (k >= nb) k = nb - 1;
     if (k < bin) i++;
-    else { const t = order[i]; order[i] = order[j]; order[j] = t; j--; }
+    else { swapSlots(order, bx, c, i, j); j--; }
   }
   return i;
 }
 
-/** Reorders order[start, end) so entries whose centroid coordinate is below `mid` come first. */
-function partitionBelow(order: Uint32Array, c: Float32Array, axis: number, start: number, end: number, mid: number): number {
+/** Reorders slots [start, end) so those whose centroid coordinate is below `mid` come first. */
+function partitionBelow(order: Uint32Array, bx: Float32Array, c: Float32Array, axis: number, start: number, end: number, mid: number): number {
   let i = start, j = end - 1;
   while (i <= j) {
-    if (c[3 * order[i] + axis] < mid) i++;
-    else { const t = order[i]; order[i] = order[j]; order[j] = t; j--; }
+    if (c[3 * i + axis] < mid) i++;
+    else { swapSlots(order, bx, c, i, j); j--; }
   }
   return i;
 }
