@@ -194,7 +194,7 @@ function buildTree(B: Build, count: number): void {
 
 // Bounds of a node's primitives (NB[0..5]) and of their centroids (NB[6..11]).
 const NB = /*@__PURE__*/ new Float64Array(12);
-function nodeBounds(bx: Float32Array, c: Float32Array, order: Uint32Array, start: number, end: number): void {
+function nodeBounds(bx: Float32Array, c: Float32Array, start: number, end: number): void {
   let x0 = Infinity, y0 = Infinity, z0 = Infinity, x1 = -Infinity, y1 = -Infinity, z1 = -Infinity;
   let cx0 = Infinity, cy0 = Infinity, cz0 = Infinity, cx1 = -Infinity, cy1 = -Infinity, cz1 = -Infinity;
   for (let k = start; k < end; k++) {
@@ -217,8 +217,8 @@ function nodeBounds(bx: Float32Array, c: Float32Array, order: Uint32Array, start
 // The best split found so far by binAxis: cost, axis, bin.
 const BEST = /*@__PURE__*/ new Float64Array(3); // cost, axis, bin
 
-/** Bins the centroids of order[start, end) along `a` into `nb` bins and keeps the cheapest SAH split. */
-function binAxis(bx: Float32Array, c: Float32Array, order: Uint32Array, start: number, end: number, a: number, lo: number, scale: number, nb: number): void {
+/** Bins the centroids of slots [start, end) along `a` into `nb` bins and keeps the cheapest SAH split. */
+function binAxis(bx: Float32Array, c: Float32Array, start: number, end: number, a: number, lo: number, scale: number, nb: number): void {
   const n = end - start;
   for (let i = 0; i < nb; i++) {
     BIN_N[i] = 0;
@@ -273,7 +273,7 @@ function buildNode(B: Build, start: number, end: number, level: number): number 
   const node = B.used++;
   const f = B.nodes, u = B.info, order = B.order, c = B.cent;
   if (level > B.depth) B.depth = level;
-  nodeBounds(B.boxes, c, order, start, end);
+  nodeBounds(B.boxes, c, start, end);
   const o = 8 * node;
   f[o] = NB[0]; f[o + 1] = NB[1]; f[o + 2] = NB[2]; f[o + 3] = NB[3]; f[o + 4] = NB[4]; f[o + 5] = NB[5];
   const n = end - start;
@@ -290,7 +290,7 @@ function buildNode(B: Build, start: number, end: number, level: number): number 
       // along the longest centroid extent only (three axes cost three times the build for a
       // few percent of SAH cost; bench/bvh.ts reports both strategies' SAH cost)
       const a = ex >= ey ? (ex >= ez ? 0 : 2) : ey >= ez ? 1 : 2;
-      binAxis(B.boxes, c, order, start, end, a, a === 0 ? cx0 : a === 1 ? cy0 : cz0, nb / (a === 0 ? ex : a === 1 ? ey : ez), nb);
+      binAxis(B.boxes, c, start, end, a, a === 0 ? cx0 : a === 1 ? cy0 : cz0, nb / (a === 0 ? ex : a === 1 ? ey : ez), nb);
       axis = BEST[1];
       if (axis >= 0) {
         const lo = axis === 0 ? cx0 : axis === 1 ? cy0 : cz0, ext = axis === 0 ? ex : axis === 1 ? ey : ez;
