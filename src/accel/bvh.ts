@@ -778,11 +778,9 @@ export function intersectRayAny(tree: MeshBVH, ray: RayLike): boolean {
   while (node >= 0) {
     const o = 8 * node, w = u[o + 7];
     if (w & LEAF) {
-      const first = u[o + 6], last = first + (w & 0x7fffffff);
-      for (let k = first; k < last; k++) {
-        load(P, I, order[k]);
-        if (rayTriangle(ray, VA, VB, VC) !== Infinity) return true;
-      }
+      // a hit anywhere in the leaf ends the walk (HIT starts empty, so any hit changes it)
+      HIT[0] = -1; HIT[1] = ray.tMax;
+      if (leafNearest(P, I, order, u[o + 6], w & 0x7fffffff, ray)) return true;
       node = -1;
     } else {
       const l = node + 1, r = u[o + 6];
