@@ -12,12 +12,22 @@
  * written or copied. Node bounds are rounded outward to float32, so a node contains its
  * primitives exactly.
  *
- * Exactness: the traversal's box test is the padded, NaN-safe slab test of
- * `batch.intersectRayBoxes`, run on node boxes grown by a margin far above the rounding of the
- * triangle test's shear (2⁻³⁶ of the scene's extent seen from the origin), so a triangle that
- * `triangle.intersectRay` hits is never pruned; leaves call `triangle.intersectRay` itself. Rays
- * outside the conditions of that argument (a NaN, a zero, tiny or huge direction, `tMax` below 0)
- * take the linear loop, which is the definition of the answer.
+ * Exactness: the traversal's box test is the NaN-safe slab test of `batch.intersectRayBoxes`, run
+ * on node boxes grown by a margin far above the rounding of the triangle test's shear (2⁻³⁶ of the
+ * scene's extent seen from the origin, plus the origin's size). A triangle that
+ * `triangle.intersectRay` hits has a point within that rounding of the ray, at a `t` within it of
+ * the reported one, so its grown box meets the ray segment `[−slack, tBest + slack]` and it is never
+ * pruned; behind the origin the segment also covers the window in which the triangle test rounds a
+ * negative `t` to 0. Leaves call `triangle.intersectRay` itself and keep the smallest `t`, ties to
+ * the lowest index. Rays outside the conditions of that argument (a NaN, a zero, tiny or huge
+ * direction, `tMax` below 0) take the linear loop, which is the definition of the answer.
+ *
+ * Culling: a node outside a plane by twice `frustum.intersectsAABB`'s pad has every box inside it
+ * outside by the single pad (the p-vertex products and sums are monotone in the corner, rounding
+ * included, and the doubled pad covers the pad's own growth); a node whose nearest corner is inside
+ * every plane has every box's p-vertex inside. Both are decided whole; the rest box by box.
+ * `queryRay` walks nodes and boxes in one heap keyed by entry distance (a node's key is at most
+ * its boxes'), so boxes come out in nondecreasing `tEnter`.
  */
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import { checkCount } from '../core/scalar.js';
@@ -118,9 +128,21 @@ export class BoxBVH {
   boxes: ReadonlyNumArray;
   /** The uint32 view of `nodes`' buffer (child and leaf words). */
   nodeInfo: Uint32Array;
+  /** Some non-empty box has an infinite coordinate (culling then decides outside nodes box by box). */
+  unbounded: boolean;
   constructor(nodes: Float32Array, order: Uint32Array, count: number, depth: number, boxes: ReadonlyNumArray) {
     this.nodes = nodes; this.nodeInfo = uintView(nodes); this.order = order; this.count = count; this.depth = depth; this.boxes = boxes;
+    this.unbounded = unbounded(boxes, count);
   }
+}
+
+/** Whether a non-empty box (min ≤ max on every axis) of the first `n` has an infinite coordinate. */
+function unbounded(b: ReadonlyNumArray, n: number): boolean {
+  for (let i = 0; i < 6 * n; i += 6) {
+    if (b[i] > b[i + 3] || b[i + 1] > b[i + 4] || b[i + 2] > b[i + 5]) continue;
+    for (let k = 0; k < 6; k++) if (b[i + k] === Infinity || b[i + k] === -Infinity) return true;
+  }
+  return false;
 }
 
 function uintView(nodes: Float32Array): Uint32Array {
@@ -136,12 +158,12 @@ function checkArray(where: string, name: string, value: unknown): ArrayLike<unkn
   return value as ArrayLike<unknown>;
 }
 
-function checkFinite(where: string, name: string, a: ArrayLike<unknown>, n: number): void {
+function checkFinite(where: string, name: string, a: ArrayLike<unknown>, n: number, allowInfinite = false): void {
   const typed = ArrayBuffer.isView(a);
   for (let i = 0; i < n; i++) {
     const v = a[i];
     if (!typed && typeof v !== 'number') throw new TypeError(`${where}: ${name}[${i}] must be a number, got ${typeof v}`);
-    if (!Number.isFinite(v as number)) throw new RangeError(`${where}: ${name}[${i}] must be finite, got ${String(v)}`);
+    if (allowInfinite ? v !== v : !Number.isFinite(v as number)) throw new RangeError(`${where}: ${name}[${i}] must be ${allowInfinite ? 'a number, not NaN' : 'finite'}, got ${String(v)}`);
   }
 }
 
@@ -441,13 +463,14 @@ export function fromTriangles(positions: ReadonlyNumArray, indices?: ReadonlyNum
 /**
  * A hierarchy over packed boxes (six numbers `minx miny minz maxx maxy maxz` each, `batch`'s
  * layout); `count` defaults to `floor(boxes.length / 6)`. The array is referenced, never written.
- * Every coordinate must be finite (`RangeError` naming it); options as in {@link fromTriangles}.
+ * A NaN coordinate is a `RangeError` naming it; ±Infinity and empty (inverted) boxes are allowed,
+ * as in `batch`; options as in {@link fromTriangles}.
  */
 export function fromBoxes(boxes: ReadonlyNumArray, count?: number, options?: BVHOptions): BoxBVH {
   const where = 'bvh.fromBoxes';
   const A = checkArray(where, 'boxes', boxes);
   const n = checkCount(where, count, (A.length / 6) | 0);
-  checkFinite(where, 'boxes', A, 6 * n);
+  checkFinite(where, 'boxes', A, 6 * n, true);
   const { sah, leaf } = checkOptions(where, options);
   const B = newBuild(n, sah, leaf);
   boxBounds(B.boxes, boxes, n);
@@ -460,7 +483,8 @@ export function fromBoxes(boxes: ReadonlyNumArray, count?: number, options?: BVH
 
 function boxBounds(out: Float32Array, boxes: ReadonlyNumArray, n: number): void {
   for (let i = 0; i < 6 * n; i += 6) {
-    // an empty (inverted) axis keeps its values: the union over a node still contains it
+    // an empty (inverted) box keeps its values: no ray meets it and every frustum culls it, and a
+    // node's union still contains each of its axes' intervals
     out[i] = down32(boxes[i]); out[i + 1] = down32(boxes[i + 1]); out[i + 2] = down32(boxes[i + 2]);
     out[i + 3] = up32(boxes[i + 3]); out[i + 4] = up32(boxes[i + 4]); out[i + 5] = up32(boxes[i + 5]);
   }
@@ -530,7 +554,7 @@ export function refit<T extends MeshBVH | BoxBVH>(tree: T, positionsOrBoxes?: Re
         } else {
           const b = 6 * p;
           const a0 = src[b], a1 = src[b + 1], a2 = src[b + 2], a3 = src[b + 3], a4 = src[b + 4], a5 = src[b + 5];
-          if (!(a0 - a0 + a1 - a1 + a2 - a2 + a3 - a3 + a4 - a4 + a5 - a5 === 0)) throw new RangeError(`bvh.refit: boxes[${b}..${b + 5}] must be finite`);
+          if (a0 !== a0 || a1 !== a1 || a2 !== a2 || a3 !== a3 || a4 !== a4 || a5 !== a5) throw new RangeError(`bvh.refit: boxes[${b}..${b + 5}] must not be NaN`);
           if (a0 < x0) x0 = a0; if (a1 < y0) y0 = a1; if (a2 < z0) z0 = a2;
           if (a3 > x1) x1 = a3; if (a4 > y1) y1 = a4; if (a5 > z1) z1 = a5;
         }
@@ -551,6 +575,7 @@ export function refit<T extends MeshBVH | BoxBVH>(tree: T, positionsOrBoxes?: Re
     if (mesh) (tree as MeshBVH).positions = src;
     else (tree as BoxBVH).boxes = src;
   }
+  if (!mesh) (tree as BoxBVH).unbounded = unbounded(src, tree.count);
   return tree;
 }
 
@@ -950,7 +975,9 @@ export function cullBoxes(outMask: Uint8Array, tree: BoxBVH, frustum: FrustumLik
   let sp = base, node = 0, kept = 0;
   while (node >= 0) {
     const o = 8 * node, w = u[o + 7];
-    const c = classify(P, f, o);
+    let c = classify(P, f, o);
+    // a box with an infinite corner can escape the rejection argument (its sums are NaN): box by box
+    if (c < 0 && tree.unbounded) c = 0;
     if (c !== 0 || w & LEAF) {
       // the primitives of the subtree: from its leftmost leaf's first to its rightmost leaf's end
       let lo = node, hi = node;

@@ -268,7 +268,8 @@ describe('bvh build', () => {
     expect(() => bvh.fromTriangles(P, null, { strategy: 'median' as 'sah' })).toThrow(/options.strategy/);
     expect(() => bvh.fromTriangles(P, null, { maxLeafSize: 0 })).toThrow(/options.maxLeafSize/);
     expect(() => bvh.fromTriangles(P, null, { maxLeafSize: 2.5 })).toThrow(RangeError);
-    expect(() => bvh.fromBoxes(Float32Array.of(0, 0, 0, 1, Infinity, 1))).toThrow(/boxes\[4\] must be finite/);
+    expect(() => bvh.fromBoxes(Float32Array.of(0, 0, 0, 1, NaN, 1))).toThrow(/boxes\[4\] must be a number, not NaN/);
+    expect(() => bvh.fromBoxes([0, 0, 0, 1, '1', 1] as unknown as number[])).toThrow(TypeError);
     expect(() => bvh.fromBoxes(new Float32Array(12), 3)).toThrow(/count/);
     expect(() => bvh.refit(bvh.fromTriangles(P), P.subarray(0, 6))).toThrow(/positions must have 9/);
     expect(() => bvh.refit(bvh.fromTriangles(P), Float32Array.of(0, 0, 0, 1, 0, NaN, 0, 1, 0))).toThrow(RangeError);
@@ -363,6 +364,41 @@ describe('bvh.queryRay and bvh.cullBoxes', { timeout: 60_000 }, () => {
       a.fill(7); b.fill(9);
       expect(bvh.cullBoxes(b, tree, f)).toBe(batch.cullBoxes(a, f, boxes));
       expect(b).toEqual(a);
+    }
+  });
+});
+
+describe('bvh over empty and unbounded boxes', () => {
+  it('cullBoxes and queryRay equal batch with empty boxes (aabb.create()\'s ±Infinity) and boxes reaching to infinity', () => {
+    const rng = new Rng(17);
+    const boxes = randomBoxes(rng, 1200, 40);
+    for (let i = 0; i < 1200; i += 37) boxes.set([Infinity, Infinity, Infinity, -Infinity, -Infinity, -Infinity], 6 * i);
+    const withInf = boxes.slice();
+    for (let i = 5; i < 1200; i += 101) withInf[6 * i + (i % 6)] = i % 6 < 3 ? -Infinity : Infinity;
+    withInf.set([-Infinity, -Infinity, -Infinity, -Infinity, -Infinity, -Infinity], 6 * 11);
+    for (const b of [boxes, withInf]) {
+      for (const opts of [{}, { strategy: 'center' as const, maxLeafSize: 1 }]) {
+        const tree = bvh.fromBoxes(b, undefined, opts);
+        expect(tree.unbounded).toBe(b === withInf);
+        const m1 = new Uint8Array(1200), m2 = new Uint8Array(1200);
+        for (let q = 0; q < 30; q++) {
+          const f = frustum.fromMatrix(frustum.create(), viewProjection(Array.from(rng.vec3(-50, 50)), Array.from(rng.vec3(-10, 10)), rng.range(0.1, 1.5)));
+          m1.fill(7); m2.fill(9);
+          expect(bvh.cullBoxes(m2, tree, f)).toBe(batch.cullBoxes(m1, f, b));
+          expect(m2).toEqual(m1);
+        }
+        const outT = new Float64Array(1200);
+        for (let q = 0; q < 30; q++) {
+          const ray = { origin: Float32Array.from(rng.vec3(-30, 30)), direction: Float32Array.from(rng.unitVec3()), tMax: Infinity };
+          batch.intersectRayBoxes(outT, ray, b);
+          const want = new Map<number, number>();
+          outT.forEach((t, i) => { if (t !== Infinity) want.set(i, t); });
+          const got = new Map<number, number>();
+          let last = -Infinity;
+          bvh.queryRay(tree, ray, (i, t) => { expect(t).toBeGreaterThanOrEqual(last); last = t; got.set(i, t); });
+          expect(got).toEqual(want);
+        }
+      }
     }
   });
 });
