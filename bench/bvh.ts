@@ -228,7 +228,8 @@ export function regimes(n: number, seed: number, level = 6): Regime[] {
   const sphere = icosphere(level), far = icosphere(level, 1, [1e5, -3e4, 2e4]);
   const out: Regime[] = [];
   for (const [mesh, at] of [[sphere, [0, 0, 0]], [far, [1e5, -3e4, 2e4]]] as [Mesh, number[]][]) {
-    const { rays, kind } = aimedFromInside(rng, mesh, n, at, 0.3);
+    // three-mesh-bvh's misses are a few in 10^5 rays: ten times as many aimed rays as the regime size
+    const { rays, kind } = aimedFromInside(rng, mesh, 10 * n, at, 0.3);
     const where = at[0] === 0 ? 'at the origin' : 'at 1e5';
     out.push({ regime: `vertices from inside, ${where}`, mesh, rays: rays.filter((_, i) => kind[i] === 'vertex'), mustHit: true });
     out.push({ regime: `edge midpoints from inside, ${where}`, mesh, rays: rays.filter((_, i) => kind[i] === 'edge'), mustHit: true });
@@ -238,6 +239,9 @@ export function regimes(n: number, seed: number, level = 6): Regime[] {
   out.push({ regime: 'grazing (1e-2…1e-6 rad), terrain at 1e5', mesh: t, rays: grazingRays(rng, t, n), mustHit: false });
   return out;
 }
+
+/** Rays per aimed regime that the linear kernel also answers (the equality rows and its own misses). */
+export const LINEAR_CHECKED = 2000;
 
 /** Per regime: false misses (a ray that must hit, or that the linear kernel hits, reported missed) and disagreements with the linear kernel. */
 export function missRows(regs: readonly Regime[]): Accuracy[] {
@@ -250,16 +254,18 @@ export function missRows(regs: readonly Regime[]): Accuracy[] {
     const same = { sah: new Rate(), center: new Rate() };
     for (let i = 0; i < rays.length; i++) {
       const r = rays[i];
-      const li = rb.intersectRayTriangles(lin, r, mesh.positions, mesh.indices);
+      // the linear kernel (a full pass over the mesh) on every ray whose truth it is, else on the first ones
+      const checked = !mustHit || i < LINEAR_CHECKED;
+      const li = checked ? rb.intersectRayTriangles(lin, r, mesh.positions, mesh.indices) : 0;
       const truth = mustHit || li >= 0;
       for (const [k, tree] of [['sah', sah], ['center', center]] as const) {
         hit.fill(NaN);
         const bi = bvh.intersectRay(hit, tree, r);
         if (truth) miss[k].add(bi >= 0);
-        same[k].add(bi === li && (li < 0 || (hit[1] === lin[1] && hit[2] === lin[2] && hit[3] === lin[3] && hit[4] === lin[4])));
+        if (checked) same[k].add(bi === li && (li < 0 || (hit[1] === lin[1] && hit[2] === lin[2] && hit[3] === lin[3] && hit[4] === lin[4])));
       }
       if (truth) {
-        miss.linear.add(li >= 0);
+        if (checked) miss.linear.add(li >= 0);
         miss.three.add(theirs.raycastFirst(tr[i], THREE.DoubleSide) !== null);
       }
     }
