@@ -165,7 +165,7 @@ export function cullScene(n: number): { boxes: Float32Array; frustum: fr.Frustum
     }
   }
   const v = mat4.lookAt(mat4.create(), [0, 0, -120], [10, 5, 0], [0, 1, 0]);
-  const p = mat4.perspective(mat4.create(), 0.62, 1.5, 0.5, 260);
+  const p = mat4.perspective(mat4.create(), 0.27, 1.5, 0.5, 260);
   return { boxes, frustum: fr.Frustum.fromMatrix(mat4.multiply(mat4.create(), p, v), 'NO') };
 }
 

@@ -938,25 +938,27 @@ export function queryRay(tree: BoxBVH, ray: RayLike, visit: (index: number, tEnt
   }
 }
 
-/** Frustum plane test of a node box: −1 all outside one plane (with a doubled pad), 1 inside all, 0 neither. */
-function classify(P: ArrayLike<number>, f: Float32Array, o: number): number {
-  let inside = true;
-  for (let p = 0; p < 24; p += 4) {
+/**
+ * Frustum plane test of a node box against the planes in `mask` (bit q: plane q still cuts the
+ * parent): −1 when it is outside one of them (with a doubled pad), else the planes that still cut
+ * it (0: inside every plane).
+ */
+function classify(P: ArrayLike<number>, f: Float32Array, o: number, mask: number): number {
+  let left = mask;
+  for (let q = 0, p = 0; q < 6; q++, p += 4) {
+    if (!(mask & (1 << q))) continue;
     const x = P[p], y = P[p + 1], z = P[p + 2], d = P[p + 3];
     // p-vertex (the corner furthest along the normal) and n-vertex (the nearest)
-    const px = f[o + (x > 0 ? 3 : 0)], py = f[o + (y > 0 ? 4 : 1)], pz = f[o + (z > 0 ? 5 : 2)];
-    const a = x * px, b = y * py, c = z * pz;
+    const a = x * f[o + (x > 0 ? 3 : 0)], b = y * f[o + (y > 0 ? 4 : 1)], c = z * f[o + (z > 0 ? 5 : 2)];
     const s = a + b + c + d;
     // twice frustum.intersectsAABB's pad: a node out by this margin has every box inside it out by
     // the single pad, rounding included (the products and sums are monotone in the corner)
     if (s < 0 && s + 2.384185791015625e-7 * ((a < 0 ? -a : a) + (b < 0 ? -b : b) + (c < 0 ? -c : c) + (d < 0 ? -d : d)) < -1.6543612251060553e-24) return -1;
-    if (inside) {
-      const s2 = x * f[o + (x > 0 ? 0 : 3)] + y * f[o + (y > 0 ? 1 : 4)] + z * f[o + (z > 0 ? 2 : 5)] + d;
-      // every corner of the node, hence every box's p-vertex, has s ≥ 0: no box is culled by this plane
-      if (!(s2 >= 0)) inside = false;
-    }
+    // every corner of the node, hence every box's p-vertex, has s ≥ 0: no box below is culled by this plane
+    const s2 = x * f[o + (x > 0 ? 0 : 3)] + y * f[o + (y > 0 ? 1 : 4)] + z * f[o + (z > 0 ? 2 : 5)] + d;
+    if (s2 >= 0) left &= ~(1 << q);
   }
-  return inside ? 1 : 0;
+  return left;
 }
 
 /**
@@ -971,38 +973,42 @@ export function cullBoxes(outMask: Uint8Array, tree: BoxBVH, frustum: FrustumLik
   if (outMask.length < n) throw new RangeError(`bvh.cullBoxes: outMask must hold ${n} entries, got ${outMask.length}`);
   if (n === 0) return 0;
   const f = tree.nodes, u = tree.nodeInfo, order = tree.order, boxes = tree.boxes, P = frustum.data;
-  const base = reserve(tree.depth + 2), S = STACK;
-  let sp = base, node = 0, kept = 0;
+  const base = reserve(tree.depth + 2), S = STACK, SM = STACK_T;
+  let sp = base, node = 0, mask = 63, kept = 0;
   while (node >= 0) {
     const o = 8 * node, w = u[o + 7];
-    let c = classify(P, f, o);
+    let c = classify(P, f, o, mask);
     // a box with an infinite corner can escape the rejection argument (its sums are NaN): box by box
-    if (c < 0 && tree.unbounded) c = 0;
-    if (c !== 0 || w & LEAF) {
+    if (c < 0 && tree.unbounded) c = mask;
+    if (c <= 0 || w & LEAF) {
       // the primitives of the subtree: from its leftmost leaf's first to its rightmost leaf's end
       let lo = node, hi = node;
       while (!(u[8 * lo + 7] & LEAF)) lo++;
       while (!(u[8 * hi + 7] & LEAF)) hi = u[8 * hi + 6];
       const first = u[8 * lo + 6], last = u[8 * hi + 6] + (u[8 * hi + 7] & 0x7fffffff);
-      for (let k = first; k < last; k++) {
-        const i = order[k];
-        let m = 0;
-        if (c < 0) m = 0;
-        else if (c > 0) {
+      if (c < 0) {
+        for (let k = first; k < last; k++) outMask[order[k]] = 0;
+      } else if (c === 0) {
+        for (let k = first; k < last; k++) {
           // the empty-box rule of frustum.intersectsAABB (keep in sync; test/accel/bvh.test.ts compares masks)
-          const b = 6 * i;
-          m = boxes[b] > boxes[b + 3] || boxes[b + 1] > boxes[b + 4] || boxes[b + 2] > boxes[b + 5] ? 0 : 1;
-        } else {
-          loadBox(boxes, i);
-          m = intersectsAABB(frustum, BOX) ? 1 : 0;
+          const i = order[k], b = 6 * i;
+          const m = boxes[b] > boxes[b + 3] || boxes[b + 1] > boxes[b + 4] || boxes[b + 2] > boxes[b + 5] ? 0 : 1;
+          outMask[i] = m;
+          kept += m;
         }
-        outMask[i] = m;
-        kept += m;
+      } else {
+        for (let k = first; k < last; k++) {
+          const i = order[k];
+          loadBox(boxes, i);
+          const m = intersectsAABB(frustum, BOX) ? 1 : 0;
+          outMask[i] = m;
+          kept += m;
+        }
       }
-      node = sp > base ? S[--sp] : -1;
+      if (sp > base) { sp--; node = S[sp]; mask = SM[sp]; } else node = -1;
     } else {
-      S[sp++] = u[o + 6];
-      node = node + 1;
+      S[sp] = u[o + 6]; SM[sp] = c; sp++;
+      node = node + 1; mask = c;
     }
   }
   return kept;
