@@ -687,17 +687,11 @@ function writeHit(outHit: NumArray, best: number, t: number, b0: number, b1: num
   }
 }
 
-// The nearest hit so far of intersectRay: index, t, weights (a typed array, so no double is boxed
-// between the traversal and the leaf function, which is kept apart so that V8 inlines the
-// triangle test into it).
+// The nearest hit so far of intersectRay and intersectRayAny: index, t, weights (a typed array, so
+// no double is boxed between the traversal and the leaf function).
 const HIT = /*@__PURE__*/ new Float64Array(5);
 
-/**
- * Tests the `count` triangles of a leaf from `order[first]`; true when the nearest hit in HIT
- * changed. Written out (loads, both index forms) past V8's inlining size, so the traversal calls it
- * and it inlines the whole triangle test (measured: a traversal that inlines it runs out of
- * inlining budget and boxes the test's doubles).
- */
+/** Tests the `count` triangles of a leaf from `order[first]`; true when the nearest hit in HIT changed. */
 function leafNearest(P: ReadonlyNumArray, I: ReadonlyNumArray | null, order: Uint32Array, first: number, count: number, ray: RayLike): boolean {
   let changed = false;
   const A = VA, B = VB, C = VC, W = BARY, H = HIT;
@@ -714,10 +708,6 @@ function leafNearest(P: ReadonlyNumArray, I: ReadonlyNumArray | null, order: Uin
     if (best < 0 || t < tBest || (t === tBest && i < best)) {
       H[0] = i; H[1] = t; H[2] = W[0]; H[3] = W[1]; H[4] = W[2];
       changed = true;
-    } else if (t !== t) {
-      // never taken (t is never NaN): keeps this function past the inlining size
-      H[0] = i; H[1] = t; H[2] = A[0] + B[0] + C[0]; H[3] = A[1] + B[1] + C[1]; H[4] = A[2] + B[2] + C[2];
-      H[0] = i; H[1] = t; H[2] = A[0] * B[0] * C[0]; H[3] = A[1] * B[1] * C[1]; H[4] = A[2] * B[2] * C[2];
     }
   }
   return changed;
