@@ -24,6 +24,8 @@ interface DemoState {
   allPairs: number;
   pick: Pick | null;
   meshPick: MeshPick | null;
+  /** wall time of the last mesh pick (box test and BVH walk), milliseconds */
+  meshPickMs?: number;
   /** the culling camera's result: boxes tested, kept, and the mask (frame boxes first, then floor tiles) */
   cull?: { total: number; kept: number; mask: number[] };
 }
@@ -349,8 +351,13 @@ function drawMeshPick(ctx: CanvasRenderingContext2D, scene: Scene, hit: MeshPick
   }
 }
 
-function meshPickText(p: MeshPick | null): string {
+function meshPickText(p: MeshPick | null, ms?: number): string {
   if (p === null) return 'click the sphere to pick a triangle';
+  const took = ms === undefined ? '' : ` (picked in ${(1000 * ms).toFixed(1)} µs)`;
+  return meshPickLine(p) + took;
+}
+
+function meshPickLine(p: MeshPick): string {
   if (p.boxDistance === Infinity) return `pixel (${p.px}, ${p.py}): the ray misses the mesh's box (no triangle tested)`;
   if (p.triangle < 0) return `pixel (${p.px}, ${p.py}): in the mesh's box at ${p.boxDistance.toFixed(4)}, no triangle hit`;
   const b = p.barycentric as readonly number[];
@@ -416,7 +423,7 @@ function showStats(frame: Frame, state: DemoState): void {
       `pixel (${p.px}, ${p.py}): box ${p.name} at distance ${p.distance.toFixed(4)}, hit (${q.map((v) => v.toFixed(3)).join(', ')}), pixel footprint ${(p.footprint as number).toFixed(4)}`,
     );
   }
-  set('mesh-pick', meshPickText(state.meshPick));
+  set('mesh-pick', meshPickText(state.meshPick, state.meshPickMs));
 }
 
 function setUpChart(): void {
@@ -460,6 +467,11 @@ function start(): void {
   window.raymathDemo = state;
   let frame = frameAt(scene, params.t);
   const cullCamera = createCullCamera();
+  const pickMeshTimed = (px: number, py: number): void => {
+    const t0 = performance.now();
+    state.meshPick = pickMesh(scene, px, py);
+    state.meshPickMs = performance.now() - t0;
+  };
 
   const render = (): void => {
     frame = frameAt(scene, state.t);
@@ -483,7 +495,15 @@ function start(): void {
     const px = Math.floor(((e.clientX - rect.left - canvas.clientLeft) * WIDTH) / canvas.clientWidth);
     const py = Math.floor(((e.clientY - rect.top - canvas.clientTop) * HEIGHT) / canvas.clientHeight);
     state.pick = pick(scene, frame, px, py);
-    state.meshPick = pickMesh(scene, px, py);
+    pickMeshTimed(px, py);
+    render();
+  });
+  // the mesh is picked as the pointer moves too (through its BVH), with the time each pick takes
+  canvas.addEventListener('pointermove', (e) => {
+    const rect = canvas.getBoundingClientRect();
+    const px = Math.floor(((e.clientX - rect.left - canvas.clientLeft) * WIDTH) / canvas.clientWidth);
+    const py = Math.floor(((e.clientY - rect.top - canvas.clientTop) * HEIGHT) / canvas.clientHeight);
+    pickMeshTimed(px, py);
     render();
   });
 

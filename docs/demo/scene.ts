@@ -22,7 +22,7 @@ import { at, createRayDifferential, fromNDC, generateRayDifferential } from '../
 import { transformPoint } from '../../src/core/vec3.js';
 import { intersectRay as aabbIntersectRay } from '../../src/geometry/aabb.js';
 import { vertexNormals } from '../../src/geometry/meshnormals.js';
-import { intersectRayTriangles } from '../../src/kernels/batch.js';
+import { fromTriangles as bvhFromTriangles, intersectRay as bvhIntersectRay, type MeshBVH } from '../../src/accel/bvh.js';
 import { Frustum } from '../../src/geometry/frustum.js';
 import { cullBoxes } from '../../src/kernels/batch.js';
 
@@ -281,7 +281,7 @@ export function parseParams(search: string): { seed: number; t: number; paused: 
   };
 }
 
-// --- Triangle mesh: an icosphere picked through a box test and batch.intersectRayTriangles ------
+// --- Triangle mesh: an icosphere picked through a box test and its BVH (raymath/bvh) ------------
 
 /** Centre and radius of the icosphere, above the middle of the ring of boxes. */
 export const MESH_CENTER: readonly number[] = [0, 1.75, 0];
@@ -299,6 +299,8 @@ export interface SceneMesh {
   readonly normals: Float32Array;
   /** the mesh's AABB: the box test a pick makes before the triangles */
   readonly bounds: AABBType;
+  /** the hierarchy a pick walks (`bvh.fromTriangles`): the answer of `batch.intersectRayTriangles`, bit for bit */
+  readonly tree: MeshBVH;
 }
 
 /** An icosphere: the icosahedron with each triangle split in four `level` times, vertices pushed to the sphere. */
@@ -372,7 +374,7 @@ export function icosphereMesh(level: number, center: readonly number[], radius: 
   });
   const indices = Uint32Array.from(faces.flat());
   const normals = vertexNormals(new Float32Array(positions.length), positions, indices);
-  return { positions, indices, normals, bounds: aabbFromPoints(new AABB(), positions) };
+  return { positions, indices, normals, bounds: aabbFromPoints(new AABB(), positions), tree: bvhFromTriangles(positions, indices) };
 }
 
 const MESHES = /*@__PURE__*/ new WeakMap<Scene, SceneMesh>();
@@ -405,13 +407,13 @@ export interface MeshPick {
 
 const MESH_HIT = /*@__PURE__*/ new Float64Array(5);
 
-/** The ray through the centre of pixel (px, py): the mesh's box first, then the nearest triangle. */
+/** The ray through the centre of pixel (px, py): the mesh's box first, then the nearest triangle through the BVH. */
 export function pickMesh(scene: Scene, px: number, py: number): MeshPick {
   const mesh = sceneMesh(scene);
   const rd = generateRayDifferential(createRayDifferential(), scene.camera, px, py);
   const boxDistance = aabbIntersectRay(mesh.bounds, rd);
   if (boxDistance === Infinity) return { px, py, boxDistance, triangle: -1, t: Infinity, barycentric: null, point: null };
-  const i = intersectRayTriangles(MESH_HIT, rd, mesh.positions, mesh.indices);
+  const i = bvhIntersectRay(MESH_HIT, mesh.tree, rd);
   if (i < 0) return { px, py, boxDistance, triangle: -1, t: Infinity, barycentric: null, point: null };
   const b = [MESH_HIT[2], MESH_HIT[3], MESH_HIT[4]];
   const P = mesh.positions,

@@ -162,7 +162,7 @@ describe('demo page in Chromium', () => {
     expect(problems).toEqual([]);
   });
 
-  it('a click on the icosphere picks the triangle, t and barycentrics Node computes (box test, then batch.intersectRayTriangles)', async () => {
+  it('a click on the icosphere picks the triangle, t and barycentrics Node computes (box test, then the BVH), with the time of the pick shown', async () => {
     const scene = createScene(SEED);
     const at = project(scene, [MESH_CENTER[0] + 0.23, MESH_CENTER[1] + 0.31, MESH_CENTER[2] + 0.4])!;
     const px = Math.floor(at[0]),
@@ -180,6 +180,7 @@ describe('demo page in Chromium', () => {
     expect(got.barycentric).toEqual(expected.barycentric);
     expect(got.point).toEqual(expected.point);
     expect(await page.textContent('#mesh-pick')).toContain(`triangle ${expected.triangle} at t = ${expected.t.toFixed(4)}`);
+    expect(await page.textContent('#mesh-pick')).toMatch(/picked in \d+\.\d µs/);
     // a pixel in the sky misses the mesh's box: no triangle tested
     await page.locator('#scene').click({ position: { x: 5.5, y: 5.5 } });
     const miss = (await state()).meshPick!;
