@@ -15,6 +15,7 @@ import { largeWorldFamily } from './largeworld.js';
 import { triangleFamily } from './triangle.js';
 import { simdFamily } from './simd.js';
 import { cullingFamily } from './culling.js';
+import { bvhFamily } from './bvh.js';
 
 export const FAMILIES: readonly Family[] = [
   vec3Family,
@@ -32,4 +33,5 @@ export const FAMILIES: readonly Family[] = [
   largeWorldFamily,
   cullingFamily,
   triangleFamily,
+  bvhFamily,
 ];
