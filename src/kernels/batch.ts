@@ -13,6 +13,7 @@
  * (in-place), but not a different, overlapping view of it. Matrices are 4×4 column-major, translation in `m[12..14]`.
  */
 import { checkCount } from '../core/scalar.js';
+import { available } from './count.js';
 import { divideByW } from '../core/vec3.js';
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import type { RayLike } from '../geometry/ray.js';
@@ -361,8 +362,7 @@ export function intersectRayTriangles(outHit: NumArray, ray: RayLike, positions:
  * (boxes) defaults to the most that `boxes` and `outMask` both hold; checked by `scalar.checkCount`.
  */
 export function cullBoxes(outMask: Uint8Array, frustum: FrustumLike, boxes: ReadonlyNumArray, count?: number): number {
-  const available = (boxes.length / 6) | 0;
-  const n = checkCount('batch.cullBoxes', count, available < outMask.length ? available : outMask.length);
+  const n = checkCount('batch.cullBoxes', count, available(boxes.length, 6 * outMask.length, 6));
   const P = frustum.data;
   const x0 = P[0], y0 = P[1], z0 = P[2], d0 = P[3];
   const ix0 = x0 > 0 ? 3 : 0, iy0 = y0 > 0 ? 4 : 1, iz0 = z0 > 0 ? 5 : 2;
@@ -440,13 +440,4 @@ export function splitHighLow<T extends NumArray>(outHigh: T, outLow: NumArray, p
     }
   }
   return outHigh;
-}
-
-// ---------------------------------------------------------------------------------------------
-// Count rule helper
-
-/** Whole elements of `stride` numbers both arrays hold: the `available` of `scalar.checkCount`. */
-function available(inLength: number, outLength: number, stride: number): number {
-  const a = Math.floor(inLength / stride), b = Math.floor(outLength / stride);
-  return a < b ? a : b;
 }

@@ -21,6 +21,7 @@
  */
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import { checkCount } from '../core/scalar.js';
+import { available } from './count.js';
 import type { RayLike } from '../geometry/ray.js';
 import { RAY_FAR_PAD } from '../geometry/aabb.js';
 import { CULL_PAD, CULL_PAD_FLOOR } from '../geometry/frustum.js';
@@ -275,9 +276,7 @@ export function intersectRayBoxes(outT: NumArray, ray: RayLike, boxes: ReadonlyN
  * SIMD when `boxes` is an arena `Float32Array` and `outMask` a `Uint8Array` of the same arena.
  */
 export function cullBoxes(outMask: Uint8Array, frustum: FrustumLike, boxes: ReadonlyNumArray, count?: number): number {
-  // the limit of batch.cullBoxes (keep in sync; simd.test.ts compares the RangeErrors)
-  const whole = (boxes.length / 6) | 0;
-  const n = checkCount('simd.cullBoxes', count, whole < outMask.length ? whole : outMask.length);
+  const n = checkCount('simd.cullBoxes', count, available(boxes.length, 6 * outMask.length, 6));
   const s = outMask instanceof Uint8Array && boxes instanceof Float32Array ? placed(outMask, n, boxes, 24 * n, n) : undefined;
   if (s === undefined) return batch.cullBoxes(outMask, frustum, boxes, n);
   const f = s.scratch, P = frustum.data;
@@ -285,17 +284,4 @@ export function cullBoxes(outMask: Uint8Array, frustum: FrustumLike, boxes: Read
   f[24] = CULL_PAD;
   f[25] = CULL_PAD_FLOOR;
   return s.k.cullBoxes((boxes as Float32Array).byteOffset, outMask.byteOffset, n);
-}
-
-// ---------------------------------------------------------------------------------------------
-// Count rule helper
-
-/**
- * Whole elements of `stride` numbers both arrays hold: the `available` of `scalar.checkCount`.
- * Keep in sync with batch.ts's `available` (not exported there); test/kernels/simd.test.ts checks
- * that every kernel's `RangeError` names the same limit as batch's.
- */
-function available(inLength: number, outLength: number, stride: number): number {
-  const a = Math.floor(inLength / stride), b = Math.floor(outLength / stride);
-  return a < b ? a : b;
 }
