@@ -31,12 +31,10 @@ export type PointList = ReadonlyNumArray | ReadonlyArray<ReadonlyNumArray>;
 const UNIT_ROUNDOFF = 1.1102230246251565e-16;
 const GAMMA3 = (3 * UNIT_ROUNDOFF) / (1 - 3 * UNIT_ROUNDOFF);
 /**
- * Factor on every slab's far distance in {@link intersectRay}: `1 + 2·γ(3)` in double precision
- * (= 1 + 6.66e-16, three double ulps above 1). Each slab distance `(plane − o)·(1/d)` carries at
- * most three roundings (difference, reciprocal, product), so a near distance can come out
- * `(1 + γ(3))` too large and a far one `(1 − γ(3))` too small; this factor covers both. `tMax` is
- * padded by it too (a touch at exactly `t = tMax` has a near distance up to `(1 + γ(3))·tMax`).
- * The one pad of `intersectRay`, `intersectRayInverse` and `batch.intersectRayBoxes`.
+ * The factor `1 + 2·γ(3)` (in double) on every slab's far distance and on `tMax` in {@link intersectRay}:
+ * it covers the three roundings of each slab distance, so a ray that touches the box exactly is not
+ * reported as a miss. The one pad of `intersectRay`, `intersectRayInverse` and `batch.intersectRayBoxes`.
+ * Derivation: docs/ray-box.md.
  */
 export const RAY_FAR_PAD = 1 + 2 * GAMMA3;
 
@@ -76,15 +74,10 @@ export function isEmpty(box: AABBLike): boolean {
 }
 
 /**
- * The smallest box containing the given points, written to `out`.
- * `points` is either packed (`[x0, y0, z0, x1, …]`, any `ArrayLike<number>`, trailing elements
- * that do not make a whole point are ignored) or an array of 3-element points; which one is
- * decided once from the first element. No points gives the empty box. Does not validate (see
- * `AABB.fromPoints`, which does). Returns `out`.
- *
- * @param out the box written
- * @param points packed coordinates or an array of 3-element points
- * @returns `out`
+ * The smallest box containing the given points, written to `out`. `points` is either packed
+ * (`[x0, y0, z0, x1, …]`, any `ArrayLike<number>`; trailing elements that do not make a whole point
+ * are ignored) or an array of 3-element points, decided once from the first element. No points give
+ * the empty box. Does not validate (`AABB.fromPoints` does). Returns `out`.
  */
 export function fromPoints<T extends MutableAABBLike>(out: T, points: PointList): T {
   let x0 = Infinity, y0 = Infinity, z0 = Infinity;
@@ -203,34 +196,14 @@ export function surfaceArea(box: AABBLike): number {
 }
 
 /**
- * A box containing the image of `box` under the 4×4 matrix `m` (column-major, translation in
- * `m[12..14]`), written to `out` (may alias `box`). Affine `m`, float32 `out`: the smallest
- * float32 box that contains the exact image (each bound rounded outward from its exact value), when
- * the box and `m` hold float32 values, so an exact map (identity, axis permutation, power-of-2
- * scale, integer translation) returns the box unchanged; other inputs and projective `m`: the
- * double bound rounded outward by its error bound (the argument is in boxbound.ts). A
- * `Float64Array` or plain-array `out` keeps the double bound.
- *
- * - Affine `m` (last row exactly `0 0 0 1`): Arvo's method, per output axis the sum of the
- *   smaller and of the larger of `m_ij·min_j`, `m_ij·max_j`; the same bound as the centre/extent
- *   form `c' = M·c + t, e'_i = Σ_j |m_ij|·e_j`, and, because float addition is monotone, bit for
- *   bit the min/max over the eight transformed corners computed in double (in the order
- *   `m0·x + m4·y + m8·z + m12`). Mirrors (negative determinant) need nothing special.
- * - Projective `m`: the eight corners are transformed and divided by their `w`. When all eight `w`
- *   have the same strict sign the image is the convex hull of the divided corners. When some `w`
- *   is ≤ 0 and another ≥ 0 (the box reaches the eye plane `w = 0` of a perspective matrix; for a
- *   float32 `out`, also when a `w` is within its rounding error of 0) the image is unbounded and
- *   `out` is the infinite box (`min = −Infinity, max = +Infinity`).
- *
- * An empty box stays empty. A box with an infinite side (such as the infinite box above) stays
- * unbounded on the axes that side reaches: an affine `m` ignores it where its entry is 0, a projective
- * `m` gives the infinite box. A bound beyond the float32 range stays on its side (a minimum above it
- * is the largest float32). Assumes a finite matrix and no NaN corner.
- *
- * @param out the box written (a {@link MutableAABBLike}; may be `box`)
- * @param box the box mapped
- * @param m column-major 4×4 matrix
- * @returns `out`
+ * A box containing the image of `box` under the column-major 4×4 `m`, written to `out` (may be `box`).
+ * Affine `m` (last row `0 0 0 1`): Arvo's per-axis min/max sums; into a float32 `out` from float32
+ * inputs the smallest float32 box containing the exact image (an exact map returns the box unchanged),
+ * else the double bound rounded outward. Projective `m`: the hull of the eight corners divided by `w`,
+ * or the infinite box when the box reaches `w = 0`. A `Float64Array` or plain-array `out` keeps the
+ * double bound. Empty stays empty; an infinite side stays unbounded on the axes it reaches. Assumes a
+ * finite `m` and no NaN corner. Returns `out`. Conservative results: docs/conventions.md; derivation
+ * and edge cases: docs/box-bounds.md.
  */
 // Arvo, "Transforming Axis-Aligned Bounding Boxes", Graphics Gems (1990).
 export function transform<T extends MutableAABBLike>(out: T, box: AABBLike, m: ReadonlyNumArray): T {
@@ -244,9 +217,10 @@ export function transform<T extends MutableAABBLike>(out: T, box: AABBLike, m: R
   if (!(x1 - x0 + (y1 - y0) + (z1 - z0) < Infinity)) {
     boundUnbounded(out.min, 0, out.max, 0, x0, y0, z0, x1, y1, z1, m, affine, f32);
   } else if (affine) {
-    // Arvo's affine bound: keep in sync with src/kernels/batch.ts:transformBoxes (boxbound.ts says why
-    // it is written twice); checked bit for bit by test/kernels/batch.test.ts "batch.transformBoxes
-    // equals aabb.transform exactly" and test/fuzz/geometry.fuzz.test.ts "transformBoxes equals aabb.transform per box"
+    // Arvo's affine bound: keep in sync with src/kernels/batch.ts:transformBoxes and simd.wat's
+    // transformBoxes (docs/box-bounds.md says why it is written out); checked bit for bit by
+    // test/kernels/batch.test.ts "batch.transformBoxes equals aabb.transform exactly" and
+    // test/fuzz/geometry.fuzz.test.ts "transformBoxes equals aabb.transform per box"
     const m0 = m[0], m1 = m[1], m2 = m[2], m4 = m[4], m5 = m[5], m6 = m[6];
     const m8 = m[8], m9 = m[9], m10 = m[10], m12 = m[12], m13 = m[13], m14 = m[14];
     let a: number, b: number;
@@ -271,7 +245,7 @@ export function transform<T extends MutableAABBLike>(out: T, box: AABBLike, m: R
     nx += m12; ny += m13; nz += m14;
     fx += m12; fy += m13; fz += m14;
     if (f32) {
-      // the tightest float32 box (boxbound.ts has the argument): the sum's double error e, each
+      // the tightest float32 box (docs/box-bounds.md has the argument): the sum's double error e, each
       // bound rounded to its nearest float32 g and stepped outward when v − g shows the exact bound
       // is beyond g; undecided (|v − g| ≤ e) or beyond the float32 range, the exact cold path
       const sx = Math.abs(x0) + Math.abs(x1);
@@ -310,35 +284,18 @@ export function transform<T extends MutableAABBLike>(out: T, box: AABBLike, m: R
 }
 
 // Slab test (Kay & Kajiya 1986; Williams et al. 2005, An Efficient and Robust Ray-Box Intersection
-// Algorithm) with pbrt-v4's far-distance pad (Pharr, Jakob, Humphreys, §6.1.2). Each slab's near and
-// far planes are chosen by the sign of 1/d, so the empty box (±Infinity corners) always misses and
-// −0 works like +0; a NaN distance (0·Infinity when the origin lies on a slab plane and d is ±0)
-// fails every comparison and so never narrows [t0, t1]. NaN inputs are checked only on the hit path.
-// The two entry points below repeat the same slab code on purpose: each is one function under V8's
-// inlining limit (460 bytes of bytecode; intersectRay is about 440), so a caller's loop inlines it
-// whole, and no helper is left to be called with its numbers boxed when the inlining budget runs out.
-// Every corner is read once and each slab picks its near and far plane before the arithmetic.
-// tMax takes the far pad too: a ray that touches the box exactly at t = tMax has a computed entry
-// distance up to (1 + γ(3))·tMax; the result is clamped to tMax so it stays in [0, tMax].
+// Algorithm) with pbrt-v4's far-distance pad (Pharr, Jakob, Humphreys, §6.1.2). The two entry points
+// below repeat the same slab code on purpose (each stays small enough for a caller's loop to inline it
+// whole); why, and how ±0, NaN and the empty box come out: docs/ray-box.md.
 
 /**
- * Distance along the ray to where it enters the closed box: the smallest `t` in `[0, ray.tMax]`
- * with `origin + t·direction` in the box, `0` when the origin is inside (or on a face), and
- * `Infinity` when there is none (a miss). `t` is in units of `direction` (not renormalized).
- *
- * Robust: conservative for rays that graze an edge or corner (the far distances are padded by
- * {@link RAY_FAR_PAD}; no ray that touches the box exactly is reported as a miss, for float32 or
- * double inputs whose plane-minus-origin differences are exact in double), NaN-safe when a
- * direction component is `+0` or `−0` and the origin lies on that slab's plane (the ray in the
- * plane of a face touches the box), and it never returns NaN: a NaN in the origin, direction or
- * `tMax` is a miss. A negative `tMax` is a miss. The empty box is missed by every ray; the box's
- * corners are assumed not NaN (±Infinity is fine). A ray that touches the box exactly at
- * `t = tMax` (a double `tMax` included) is a hit; the result is clamped to `tMax`. Takes `1/d` once
- * per call; see {@link intersectRayInverse} to reuse it across boxes.
- *
- * @param box the closed box
- * @param ray origin, direction (any length) and `tMax`
- * @returns the entry distance in `[0, ray.tMax]`, or `Infinity` on a miss (never NaN)
+ * Distance along the ray to where it enters the closed box: the smallest `t` in `[0, ray.tMax]` with
+ * `origin + t·direction` in the box (`0` when the origin is inside or on a face), in units of
+ * `direction` (not renormalized); `Infinity` on a miss, never NaN. Conservative: the far distances and
+ * `tMax` are padded by {@link RAY_FAR_PAD}, so a ray that touches the box exactly (an edge, a corner, a
+ * face it lies in, `t = tMax`) hits, clamped to `tMax`. A NaN in the ray, or a negative `tMax`, misses;
+ * the empty box is missed by every ray. Assumes no NaN corner (±Infinity is fine). Takes `1/d` once per
+ * call ({@link intersectRayInverse} reuses it across boxes). Edge cases: docs/ray-box.md.
  */
 export function intersectRay(box: AABBLike, ray: RayLike): number {
   // keep in sync with src/geometry/aabb.ts:intersectRayInverse and src/kernels/batch.ts:intersectRayBoxes
@@ -372,21 +329,15 @@ export function intersectRay(box: AABBLike, ray: RayLike): number {
 
 /**
  * The reciprocal direction as {@link intersectRayInverse} takes it: doubles (a `Float64Array` or a
- * plain array). A `Float32Array` is refused by the type: storing `1/d` in float32 rounds it by up to
- * 2^-24 relative, far more than the far-distance pad covers, and exact grazing hits come out as
- * misses (how many: test/stability/raybox.test.ts, in docs/stability.md).
+ * plain array). A `Float32Array` is refused by the type: `1/d` rounded to float32 is off by far more
+ * than the far-distance pad covers, and exact grazing hits would miss (docs/stability.md counts them).
  */
 export type InverseDirection = Float64Array | ReadonlyArray<number>;
 
 /**
- * {@link intersectRay} with the reciprocal direction precomputed, for testing one ray against many
- * boxes (a BVH walk): `invDirection[i] = 1 / direction[i]` in double precision (a ±0 component
- * gives ±Infinity; both signs work; `inverseDirection` in `raymath/ray` computes it into a
- * `Float64Array` or plain array, see {@link InverseDirection}). Same result as {@link intersectRay}
- * for the same ray, bit for bit.
- *
- * @param box the closed box
- * @param origin the ray's origin
+ * {@link intersectRay} with the reciprocal direction precomputed, for one ray against many boxes (a
+ * BVH walk): bit for bit its result for the same ray. `inverseDirection` of `raymath/ray` computes
+ * `invDirection` (see {@link InverseDirection}); a ±0 component gives ±Infinity, both signs work.
  * @param invDirection `1 / direction` per component, in double
  * @param tMax the largest parameter the ray reaches
  * @returns the entry distance in `[0, tMax]`, or `Infinity` on a miss (never NaN)
@@ -418,7 +369,7 @@ export function intersectRayInverse(box: AABBLike, origin: ReadonlyNumArray, inv
   return t0 <= t1 && ix === ix && iy === iy && iz === iz && ox === ox && oy === oy && oz === oz ? (t0 < tMax ? t0 : tMax) : Infinity;
 }
 
-/** True when both boxes have exactly equal corners. */
+/** True when both boxes have exactly equal corners (`===`: `−0` equals `+0`, a NaN corner equals nothing). */
 export function exactEquals(a: AABBLike, b: AABBLike): boolean {
   const p = a.min, q = a.max, r = b.min, s = b.max;
   return p[0] === r[0] && p[1] === r[1] && p[2] === r[2] && q[0] === s[0] && q[1] === s[1] && q[2] === s[2];
@@ -455,11 +406,9 @@ function inspectAABB(this: AABB): string {
 
 /**
  * An axis-aligned box stored in one `Float32Array` of 6 (`min` then `max`); `box.min` and
- * `box.max` are {@link Vec3} views of it. `new AABB()` is empty (`min = +Infinity`,
- * `max = −Infinity`); `new AABB(min, max)` copies the corners (array-likes or iterables of 3 numbers,
- * ±Infinity allowed; wrong length → RangeError, NaN or non-number → TypeError).
- * Methods forward to the free functions above and mutate `this`. `toJSON`/`fromJSON` round-trip
- * bit for bit (±Infinity and −0 included); Node's `util.inspect` shows `AABB { min: Vec3(…), max: Vec3(…) }`.
+ * `box.max` are {@link Vec3} views of it. Methods forward to the free functions above and mutate
+ * `this`. `toJSON`/`fromJSON` round-trip bit for bit (±Infinity and −0 included); Node's
+ * `util.inspect` shows `AABB { min: Vec3(…), max: Vec3(…) }`. Input rules: docs/conventions.md.
  */
 export class AABB extends /*@__PURE__*/ inspectable<AABB>(inspectAABB) {
   /** The six stored floats: `min.x, min.y, min.z, max.x, max.y, max.z`. */
@@ -470,7 +419,10 @@ export class AABB extends /*@__PURE__*/ inspectable<AABB>(inspectAABB) {
   readonly max: Vec3;
 
   /**
-   * @param min the minimum corner (3 numbers, ±Infinity allowed); omit both for the empty box
+   * The box with corners `min` and `max`, copied as given (not sorted); with neither, the empty box
+   * (`min = +Infinity`, `max = −Infinity`). Validates: only one of them → TypeError; a corner of the
+   * wrong length → RangeError; NaN or a non-number → TypeError; beyond the float32 range → RangeError.
+   * @param min the minimum corner (3 numbers or an iterable of them, ±Infinity allowed)
    * @param max the maximum corner
    */
   constructor(min?: Iterable<number> | ReadonlyNumArray, max?: Iterable<number> | ReadonlyNumArray) {
@@ -491,16 +443,19 @@ export class AABB extends /*@__PURE__*/ inspectable<AABB>(inspectAABB) {
   }
 
   /**
-   * A box around the given points (packed or an array of points; see {@link fromPoints}).
-   * Validates: `points` must be an array-like of numbers or an array of 3-number points
-   * (TypeError otherwise; NaN is a TypeError too). No points give the empty box.
+   * The smallest box around the given points (packed or an array of points; see {@link fromPoints}).
+   * Validates: `points` must be an array-like of numbers or an array of 3-number points (TypeError
+   * otherwise, NaN included). No points give the empty box.
    */
   static fromPoints(points: PointList): AABB {
     checkPointList(points, 'AABB.fromPoints');
     return fromPoints(new AABB(), points);
   }
 
-  /** The box a {@link toJSON} result describes (also after `JSON.stringify`/`JSON.parse`). TypeError/RangeError on any other shape. */
+  /**
+   * The box a {@link toJSON} result describes (also after `JSON.stringify`/`JSON.parse`), bit for bit.
+   * TypeError or RangeError, naming the field, on any other shape.
+   */
   static fromJSON(json: unknown): AABB {
     const o = jsonObject(json, 'AABB.fromJSON');
     return new AABB(fromJSONNumbers(o.min, 3, 'AABB.fromJSON', 'min'), fromJSONNumbers(o.max, 3, 'AABB.fromJSON', 'max'));
@@ -511,59 +466,61 @@ export class AABB extends /*@__PURE__*/ inspectable<AABB>(inspectAABB) {
     return { min: toJSONNumbers(this.data, 3), max: toJSONNumbers(this.data.subarray(3, 6), 3) };
   }
 
-  /** A copy of this box. */
+  /** A new box with this box's corners. */
   clone(): AABB {
     return copy(new AABB(), this);
   }
-  /** Copies `box` into this one. */
+  /** Copies `box`'s corners into this box (rounded to float32 on store). Returns `this`. */
   copy(box: AABBLike): this {
     return copy(this, box);
   }
-  /** Sets this box to the empty box. */
+  /** Sets this box to the empty box (`min = +Infinity`, `max = −Infinity`). Returns `this`. */
   makeEmpty(): this {
     return makeEmpty(this);
   }
-  /** True when the box contains no point. */
+  /** True when this box contains no point (`min > max` on some axis; see {@link isEmpty}). */
   isEmpty(): boolean {
     return isEmpty(this);
   }
-  /** Grows this box to contain `box`. */
+  /** Grows this box to the smallest one containing it and `box` (an empty `box` changes nothing). Returns `this`. */
   union(box: AABBLike): this {
     return union(this, this, box);
   }
-  /** Grows this box to contain the point `p`. */
+  /** Grows this box to contain the point `p` (a NaN coordinate is ignored). Returns `this`. */
   expandByPoint(p: ReadonlyNumArray): this {
     return expandByPoint(this, this, p);
   }
-  /** True when this box and `box` share a point. */
+  /** True when this closed box and `box` share a point (touching counts; an empty box meets nothing). */
   intersects(box: AABBLike): boolean {
     return intersects(this, box);
   }
-  /** True when `p` lies in this closed box. */
+  /** True when `p` lies in this closed box (on a face counts; a NaN coordinate is outside). */
   containsPoint(p: ReadonlyNumArray): boolean {
     return containsPoint(this, p);
   }
-  /** Replaces this box by the conservative bound of its image under `m` (see {@link transform}). */
+  /** Replaces this box by the bound of its image under `m` (see {@link transform}). Returns `this`. */
   transform(m: ReadonlyNumArray): this {
     return transform(this, this, m);
   }
-  /** Entry distance of `ray` into this box, or Infinity (see {@link intersectRay}). */
+  /** Entry distance of `ray` into this box in `[0, ray.tMax]`, or `Infinity` on a miss (see {@link intersectRay}). */
   intersectRay(ray: RayLike): number {
     return intersectRay(this, ray);
   }
-  /** The centre, written to `out` (a new Vec3 when omitted). */
+  /** The centre `(min + max) / 2` as a new {@link Vec3} (NaN for the empty box). */
   center(): Vec3;
+  /** The centre `(min + max) / 2`, written to `out` (NaN for the empty box). Returns `out`. */
   center<T extends NumArray>(out: T): T;
   center(out: NumArray = new Vec3()): NumArray {
     return center(out, this);
   }
-  /** The half-extents, written to `out` (a new Vec3 when omitted). */
+  /** The half-extents `(max − min) / 2` as a new {@link Vec3} (`(0, 0, 0)` for the empty box). */
   extents(): Vec3;
+  /** The half-extents `(max − min) / 2`, written to `out` (`(0, 0, 0)` for the empty box). Returns `out`. */
   extents<T extends NumArray>(out: T): T;
   extents(out: NumArray = new Vec3()): NumArray {
     return extents(out, this);
   }
-  /** Surface area (0 when empty). */
+  /** Surface area `2(xy + yz + zx)` (0 for the empty box; see {@link surfaceArea}). */
   surfaceArea(): number {
     return surfaceArea(this);
   }

@@ -1,44 +1,21 @@
 /**
- * The box-transform bodies shared by `aabb.transform`, `batch.transformBoxes` and
- * `AnimatedTransform.motionBounds` (an internal module: not in the package's exports), and the
- * outward rounding that keeps their float32 results conservative. Each bound takes the box as six
- * numbers and writes its minimum corner to `lo[loAt..loAt+2]` and its maximum to
+ * The box-transform bodies shared by `aabb.transform`, `batch.transformBoxes`, `simd.transformBoxes`
+ * and `AnimatedTransform.motionBounds` (an internal module: not in the package's exports), and the
+ * outward rounding that keeps their float32 results conservative ("conservative results",
+ * docs/conventions.md). Each bound writes its minimum corner to `lo[loAt..loAt+2]` and its maximum to
  * `hi[hiAt..hiAt+2]`, so one serves `{ min, max }` boxes (`out.min, 0, out.max, 0`) and packed ones
- * (`out, i, out, i + 3`).
- *
- * Outward rounding (a float32 result is conservative). The bound is computed in double; its value
- * `v` on an axis differs from the exact value by at most `err` (bounded per method below). When the
- * destination is a `Float32Array`, the minimum is stored as `v − (err + W·|v| + TINY)` and the
- * maximum as `v + (…)`, where `W = 2^-24·(1 + 2^-20)`: round-to-nearest float32 moves a value `x` by
- * at most `2^-24·|x|` (half an ulp; at most `2^-150` absolute below the normal range, covered by
- * `TINY = 2^-149`), so the stored minimum is at most the exact one and the stored maximum at least
- * the exact one (the `2^-20` slack absorbs the rounding of the widening itself). A minimum above
- * the float32 range is stored as the largest float32 (not +∞), a maximum below it as its negative,
- * so a box beyond the range stays on the correct side. A `Float64Array` or plain-array destination
- * keeps the double result `v` unchanged. This padded bound serves boxes with an infinite side,
- * projective matrices and, in the affine case below, inputs that are not float32 values.
- *
- * The tightest conservative box (affine `m`, finite box, float32 destination). Each bound is
- * `S = t + Σ_j p_j` with `p_j` the smaller (or larger) of `m_ij·min_j`, `m_ij·max_j`; the stored
- * bound is `S` rounded to float32 downward (minimum) or upward (maximum): the smallest float32 box
- * that contains the exact image. The fast path rounds the double sum `v` to the nearest float32
- * `g` and compares `d = v − g` with the sum's error bound `err`: `d > err` puts `S` strictly between
- * `g` and the next float32 up, `d < −err` strictly between the one below and `g` (|d| is at most
- * half a float32 spacing); the step to a neighbour is `fround(g ± max(|g|·(2^-24 + 2^-27), 2^-149))`
- * (rounding to nearest from beyond the midpoint, short of the next one; Rump, Zimmermann, Boldo and
- * Melquiond, "Computing predecessor and successor in rounding to nearest", BIT 49, 2009). Any other
- * `d`, or a bound beyond the float32 range, takes {@link boundAffineTight}: a float32 × float32
- * product is exact in double, so `S` is a sum of four doubles, rewritten exactly by cascades of
- * TwoSum (Knuth, TAOCP vol. 2 §4.2.2) until its direction from a float32 is decided.
+ * (`out, i, out, i + 3`). Into a `Float32Array` a bound is rounded outward (a minimum above the float32
+ * range is stored as the largest float32, not +∞); a `Float64Array` or plain array keeps the double
+ * bound. The argument for each bound (Arvo's sums, the tightest float32 box, the padded rounding, the
+ * projective corners): docs/box-bounds.md.
  */
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 
 // pbrt-v4 §6.8.1 / Higham §3.1: γ(n) = n·u / (1 − n·u), u = 2^-53.
 const UNIT_ROUNDOFF = 1.1102230246251565e-16;
 /**
- * Error factor of Arvo's per-axis sum `m·a + m·b + m·c + t` (3 products, 3 additions: at most 4
- * roundings on any path), relative to `Σ|terms|`: γ(5), one more than the count, for the rounding
- * of the bound's own evaluation.
+ * Error factor γ(5) of Arvo's per-axis sum `m·a + m·b + m·c + t`, relative to `Σ|terms|` (at most four
+ * roundings on any path, and one for the bound's own evaluation; docs/box-bounds.md).
  */
 export const AFFINE_SUM_ERROR = (5 * UNIT_ROUNDOFF) / (1 - 5 * UNIT_ROUNDOFF);
 /** Half a float32 ulp, relative (2^-24), with 2^-20 of slack for the widening's own rounding. */
@@ -49,8 +26,9 @@ export const FLOAT32_TINY = 1.401298464324817e-45;
 export const FLOAT32_MAX = 3.4028234663852886e38;
 
 /**
- * Stores the bound `[n, f]` of one axis with double error at most `err` into `lo[li]` and `hi[hi_]`:
- * rounded outward when `f32` (see the module comment), as computed otherwise.
+ * Stores the bound `[n, f]` of one axis, whose double error is at most `err`, into `lo[li]` and
+ * `hi[hj]`: with `f32`, widened outward by `err` and the float32 rounding and kept on its side of the
+ * float32 range (docs/box-bounds.md, "The padded outward rounding"); otherwise as computed.
  */
 export function storeAxis(lo: NumArray, li: number, hi: NumArray, hj: number, n: number, f: number, err: number, f32: boolean): void {
   if (f32) {
@@ -64,23 +42,14 @@ export function storeAxis(lo: NumArray, li: number, hi: NumArray, hj: number, n:
 }
 
 /*
- * The affine bound (Arvo 1990): per output axis the sum of the smaller and of the larger of
- * `m_ij·min_j`, `m_ij·max_j`, plus the translation; the same bound as the centre/extent form and,
- * because float addition is monotone, bit for bit the min/max over the eight corners computed in
- * double (in the order `m0·x + m4·y + m8·z + m12`). Its double error on an axis is at most
- * {@link AFFINE_SUM_ERROR}·`(Σ_j |m_ij|·(|min_j| + |max_j|) + |t_i|)`. Assumes a finite box and `m`.
- *
- * This body is written twice, in `aabb.transform` and in `batch.transformBoxes` (keep in sync with
- * both): written once here, as a function per box with a helper per axis, it made both several
- * times slower in the benchmark (family `aabb,batch`: the batch loop did not inline it and its
- * doubles were boxed). test/kernels/batch.test.ts ("batch.transformBoxes equals aabb.transform
- * exactly") and the fuzz (test/fuzz/geometry.fuzz.test.ts, "transformBoxes equals aabb.transform
- * per box for every out type") check that the two agree bit for bit.
+ * The affine bound (Arvo 1990) of a finite box is not a function here: its fast path is written out in
+ * `aabb.transform`, `batch.transformBoxes` and simd.wat's `transformBoxes` (keep in sync; why, and the
+ * tests that check them bit for bit: docs/box-bounds.md). Its error bound is AFFINE_SUM_ERROR above.
  */
 /**
- * A box with an infinite side: for an affine `m`, Arvo's sums with the terms of zero matrix
- * entries left out (a zero entry ignores that axis, however long, where `0·∞` would give NaN); for
- * a projective `m`, the infinite box. Rounded outward as the affine bound above.
+ * The bound of the box `[x0, y0, z0]–[x1, y1, z1]` with an infinite side: for an affine `m`, Arvo's
+ * sums with the terms of zero matrix entries left out (a zero entry ignores that axis, however long,
+ * where `0·∞` would give NaN), rounded outward when `f32`; for a projective `m`, the infinite box.
  */
 export function boundUnbounded(
   lo: NumArray, loAt: number, hi: NumArray, hiAt: number,
@@ -109,12 +78,11 @@ export function boundUnbounded(
 }
 
 /**
- * The eight corners mapped by a projective `m` and divided by their w; the infinite box when the
- * box reaches `w = 0` (some corner has w ≤ 0 and some w ≥ 0: the image wraps through infinity).
- * With `f32`, each divided corner carries its double error: numerator `N` and `w` are 4-term sums
- * (errors ≤ γ(4)·S_N and γ(4)·S_w), so `|N/w − fl(N/w)| ≤ 2γ(5)·(S_N + |N/w|·S_w)/|w| + 2u·|N/w|`
- * whenever `|w| ≥ 2γ(5)·S_w`; a corner whose w is not that far from 0 (its sign is uncertain)
- * counts as reaching `w = 0`.
+ * The bound of the finite box `[x0, y0, z0]–[x1, y1, z1]` under a projective `m`: the hull of its eight
+ * corners divided by their `w`, or the infinite box when the box reaches `w = 0` (some corner has
+ * `w ≤ 0` and some `w ≥ 0`). With `f32`, each divided corner is widened by its double error and a
+ * corner whose `w` has an uncertain sign counts as reaching `w = 0` (docs/box-bounds.md, "Projective
+ * matrices").
  */
 export function boundCorners(
   lo: NumArray, loAt: number, hi: NumArray, hiAt: number,
@@ -163,12 +131,12 @@ export function boundCorners(
   storeAxis(lo, loAt + 2, hi, hiAt + 2, nz, fz, 0, f32);
 }
 
-/** `2^-24 + 2^-27`: `fround(g ± |g|·F32_STEP)` is the float32 neighbour of a float32 `g` (module comment). */
+/** `2^-24 + 2^-27`: `fround(g ± |g|·F32_STEP)` is the float32 neighbour of a float32 `g` (docs/box-bounds.md). */
 export const F32_STEP = 2 ** -24 + 2 ** -27;
 
 /**
- * The float32 next to the float32 `g` upward (`up`) or downward, for finite `g` (module comment).
- * Used by the cold path; the hot paths write it out.
+ * The float32 next to the float32 `g` upward (`up`) or downward, for finite `g` (Rump, Zimmermann,
+ * Boldo, Melquiond, BIT 49, 2009). Used by the cold path; the hot paths write it out.
  */
 function stepF32(g: number, up: boolean): number {
   const w = F32_STEP * (g < 0 ? -g : g), s = w > FLOAT32_TINY ? w : FLOAT32_TINY;
@@ -178,10 +146,7 @@ function stepF32(g: number, up: boolean): number {
 /**
  * `a + b + c + d` computed exactly (doubles whose sums do not overflow) and rounded to float32
  * upward (`up`: the smallest float32 ≥ it, +Infinity above the range) or downward (the largest
- * float32 ≤ it, −Infinity below). TwoSum cascades rewrite the sum without changing its value until
- * the leading term approximates it to 2^-29 (then its nearest float32 `g` is the answer or a
- * neighbour), then until the sign of the sum minus `g` shows; each cascade shrinks the remainder's
- * magnitude by 2^-21 or more, so both loops end.
+ * float32 ≤ it, −Infinity below), by TwoSum cascades that end (docs/box-bounds.md).
  */
 // TwoSum: Knuth, TAOCP vol. 2 §4.2.2 (Theorem B); the cascade is Ogita, Rump and Oishi's VecSum (2005).
 export function roundSum4(a: number, b: number, c: number, d: number, up: boolean): number {
@@ -234,11 +199,11 @@ function tightSum(a: number, b: number, c: number, d: number, up: boolean): numb
 }
 
 /**
- * The cold path of the tightest affine bound (module comment) for a finite box and affine `m`,
- * the box read from `src[srcLo..srcLo+2]` (minimum) and `src2[srcHi..srcHi+2]` (maximum) before
- * anything is written (so it may be the destination): each bound's four terms summed exactly and
- * rounded outward to float32 when the box and `m[0..2, 4..6, 8..10, 12..14]` are float32 values
- * (their products are then exact); otherwise the padded bound. Writes float32 values.
+ * The cold path of the tightest affine bound for a finite box and affine `m`, the box read from
+ * `src[srcLo..srcLo+2]` (minimum) and `src2[srcHi..srcHi+2]` (maximum) before anything is written (so
+ * it may be the destination): each bound's four terms summed exactly and rounded outward to float32
+ * when the box and `m`'s affine entries are float32 values; otherwise the padded bound. Writes float32
+ * values (docs/box-bounds.md).
  */
 export function boundAffineTight(
   lo: NumArray, loAt: number, hi: NumArray, hiAt: number,

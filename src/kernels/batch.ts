@@ -362,7 +362,10 @@ export function intersectRayTriangles(outHit: NumArray, ray: RayLike, positions:
  * (boxes) defaults to the most that `boxes` and `outMask` both hold; checked by `scalar.checkCount`.
  */
 export function cullBoxes(outMask: Uint8Array, frustum: FrustumLike, boxes: ReadonlyNumArray, count?: number): number {
-  const n = checkCount('batch.cullBoxes', count, available(boxes.length, 6 * outMask.length, 6));
+  // the limit is not count.ts's (one mask byte per box): keep in sync with src/kernels/simd.ts:cullBoxes;
+  // test/kernels/simd.test.ts "counts as batch.cullBoxes: the least of whole boxes and mask bytes …" compares them
+  const whole = (boxes.length / 6) | 0;
+  const n = checkCount('batch.cullBoxes', count, whole < outMask.length ? whole : outMask.length);
   const P = frustum.data;
   const x0 = P[0], y0 = P[1], z0 = P[2], d0 = P[3];
   const ix0 = x0 > 0 ? 3 : 0, iy0 = y0 > 0 ? 4 : 1, iz0 = z0 > 0 ? 5 : 2;

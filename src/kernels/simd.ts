@@ -276,7 +276,10 @@ export function intersectRayBoxes(outT: NumArray, ray: RayLike, boxes: ReadonlyN
  * SIMD when `boxes` is an arena `Float32Array` and `outMask` a `Uint8Array` of the same arena.
  */
 export function cullBoxes(outMask: Uint8Array, frustum: FrustumLike, boxes: ReadonlyNumArray, count?: number): number {
-  const n = checkCount('simd.cullBoxes', count, available(boxes.length, 6 * outMask.length, 6));
+  // the limit of batch.cullBoxes: keep in sync with src/kernels/batch.ts:cullBoxes; test/kernels/simd.test.ts
+  // "counts as batch.cullBoxes: the least of whole boxes and mask bytes …" compares them
+  const whole = (boxes.length / 6) | 0;
+  const n = checkCount('simd.cullBoxes', count, whole < outMask.length ? whole : outMask.length);
   const s = outMask instanceof Uint8Array && boxes instanceof Float32Array ? placed(outMask, n, boxes, 24 * n, n) : undefined;
   if (s === undefined) return batch.cullBoxes(outMask, frustum, boxes, n);
   const f = s.scratch, P = frustum.data;
