@@ -6,7 +6,7 @@
  * Free functions take structural types ({@link AABBLike}), so plain `{ min: [..], max: [..] }`
  * objects work; the {@link AABB} class (last in this file) holds one `Float32Array` of 6.
  */
-import { AFFINE_SUM_ERROR, F32_STEP, FLOAT32_TINY, boundAffineTight, boundCorners, boundUnbounded } from './boxbound.js';
+import { AFFINE_SUM_ERROR, BOX_IN, F32_STEP, FLOAT32_TINY, boundAffineTight, boundCorners, boundUnbounded } from './boxbound.js';
 import { checkFloat32, checkNumbers, formatTuple, fromJSONNumbers, inspectable, jsonObject, toJSONNumbers, type JSONNumber } from '../core/scalar.js';
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import type { RayLike } from './ray.js';
@@ -215,7 +215,8 @@ export function transform<T extends MutableAABBLike>(out: T, box: AABBLike, m: R
   const f32 = out.min instanceof Float32Array || out.max instanceof Float32Array;
   // an infinite side (e.g. a box an earlier projective transform made unbounded) would give 0·∞ = NaN below
   if (!(x1 - x0 + (y1 - y0) + (z1 - z0) < Infinity)) {
-    boundUnbounded(out.min, 0, out.max, 0, x0, y0, z0, x1, y1, z1, m, affine, f32);
+    BOX_IN[0] = x0; BOX_IN[1] = y0; BOX_IN[2] = z0; BOX_IN[3] = x1; BOX_IN[4] = y1; BOX_IN[5] = z1;
+    boundUnbounded(out.min, 0, out.max, 0, m, affine, f32);
   } else if (affine) {
     // Arvo's affine bound: keep in sync with src/kernels/batch.ts:transformBoxes and simd.wat's
     // transformBoxes (docs/box-bounds.md says why it is written out); checked bit for bit by
@@ -278,7 +279,8 @@ export function transform<T extends MutableAABBLike>(out: T, box: AABBLike, m: R
     lo2[0] = nx; lo2[1] = ny; lo2[2] = nz;
     hi2[0] = fx; hi2[1] = fy; hi2[2] = fz;
   } else {
-    boundCorners(out.min, 0, out.max, 0, x0, y0, z0, x1, y1, z1, m, f32);
+    BOX_IN[0] = x0; BOX_IN[1] = y0; BOX_IN[2] = z0; BOX_IN[3] = x1; BOX_IN[4] = y1; BOX_IN[5] = z1;
+    boundCorners(out.min, 0, out.max, 0, m, f32);
   }
   return out;
 }

@@ -47,14 +47,24 @@ export function storeAxis(lo: NumArray, li: number, hi: NumArray, hj: number, n:
  * tests that check them bit for bit: docs/box-bounds.md). Its error bound is AFFINE_SUM_ERROR above.
  */
 /**
- * The bound of the box `[x0, y0, z0]–[x1, y1, z1]` with an infinite side: for an affine `m`, Arvo's
- * sums with the terms of zero matrix entries left out (a zero entry ignores that axis, however long,
- * where `0·∞` would give NaN), rounded outward when `f32`; for a projective `m`, the infinite box.
+ * The box argument of {@link boundUnbounded} and {@link boundCorners}, written by the caller just before
+ * the call: `[x0, y0, z0, x1, y1, z1]`, the minimum corner at offset {@link BOX_MIN}, the maximum at
+ * {@link BOX_MAX} (a scratch record, read before anything is written, so the destination may be the box).
  */
-export function boundUnbounded(
-  lo: NumArray, loAt: number, hi: NumArray, hiAt: number,
-  x0: number, y0: number, z0: number, x1: number, y1: number, z1: number, m: ReadonlyNumArray, affine: boolean, f32: boolean,
-): void {
+export const BOX_IN = /*@__PURE__*/ new Float64Array(6);
+/** Offset of the minimum corner in {@link BOX_IN}. */
+export const BOX_MIN = 0;
+/** Offset of the maximum corner in {@link BOX_IN}. */
+export const BOX_MAX = 3;
+
+/**
+ * The bound of the box in {@link BOX_IN}, which has an infinite side: for an affine `m`, Arvo's sums
+ * with the terms of zero matrix entries left out (a zero entry ignores that axis, however long, where
+ * `0·∞` would give NaN), rounded outward when `f32`; for a projective `m`, the infinite box.
+ */
+export function boundUnbounded(lo: NumArray, loAt: number, hi: NumArray, hiAt: number, m: ReadonlyNumArray, affine: boolean, f32: boolean): void {
+  const b = BOX_IN;
+  const x0 = b[BOX_MIN], y0 = b[BOX_MIN + 1], z0 = b[BOX_MIN + 2], x1 = b[BOX_MAX], y1 = b[BOX_MAX + 1], z1 = b[BOX_MAX + 2];
   for (let r = 0; r < 3; r++) {
     let a0 = -Infinity, a1 = Infinity, s = 0;
     if (affine) {
@@ -78,16 +88,15 @@ export function boundUnbounded(
 }
 
 /**
- * The bound of the finite box `[x0, y0, z0]–[x1, y1, z1]` under a projective `m`: the hull of its eight
+ * The bound of the finite box in {@link BOX_IN} under a projective `m`: the hull of its eight
  * corners divided by their `w`, or the infinite box when the box reaches `w = 0` (some corner has
  * `w ≤ 0` and some `w ≥ 0`). With `f32`, each divided corner is widened by its double error and a
  * corner whose `w` has an uncertain sign counts as reaching `w = 0` (docs/box-bounds.md, "Projective
  * matrices").
  */
-export function boundCorners(
-  lo: NumArray, loAt: number, hi: NumArray, hiAt: number,
-  x0: number, y0: number, z0: number, x1: number, y1: number, z1: number, m: ReadonlyNumArray, f32: boolean,
-): void {
+export function boundCorners(lo: NumArray, loAt: number, hi: NumArray, hiAt: number, m: ReadonlyNumArray, f32: boolean): void {
+  const b = BOX_IN;
+  const x0 = b[BOX_MIN], y0 = b[BOX_MIN + 1], z0 = b[BOX_MIN + 2], x1 = b[BOX_MAX], y1 = b[BOX_MAX + 1], z1 = b[BOX_MAX + 2];
   const m0 = m[0], m1 = m[1], m2 = m[2], m3 = m[3], m4 = m[4], m5 = m[5], m6 = m[6], m7 = m[7];
   const m8 = m[8], m9 = m[9], m10 = m[10], m11 = m[11], m12 = m[12], m13 = m[13], m14 = m[14], m15 = m[15];
   const g = 2 * AFFINE_SUM_ERROR;

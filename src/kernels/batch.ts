@@ -18,7 +18,7 @@ import { divideByW } from '../core/vec3.js';
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import type { RayLike } from '../geometry/ray.js';
 import { RAY_FAR_PAD } from '../geometry/aabb.js';
-import { AFFINE_SUM_ERROR, F32_STEP, FLOAT32_TINY, boundAffineTight, boundCorners, boundUnbounded } from '../geometry/boxbound.js';
+import { AFFINE_SUM_ERROR, BOX_IN, F32_STEP, FLOAT32_TINY, boundAffineTight, boundCorners, boundUnbounded } from '../geometry/boxbound.js';
 import { dominantAxis, exactSignDifference, settleDistance, T_MARGIN } from '../geometry/watertight.js';
 import type { FrustumLike } from '../geometry/frustum.js';
 
@@ -147,7 +147,8 @@ export function transformBoxes<T extends NumArray>(out: T, boxes: ReadonlyNumArr
       continue;
     }
     if (!(x1 - x0 + (y1 - y0) + (z1 - z0) < Infinity)) {
-      boundUnbounded(out, i, out, i + 3, x0, y0, z0, x1, y1, z1, m, true, f32);
+      BOX_IN[0] = x0; BOX_IN[1] = y0; BOX_IN[2] = z0; BOX_IN[3] = x1; BOX_IN[4] = y1; BOX_IN[5] = z1;
+      boundUnbounded(out, i, out, i + 3, m, true, f32);
       continue;
     }
     // Arvo's affine bound: keep in sync with src/geometry/aabb.ts:transform (boxbound.ts says why it
@@ -217,9 +218,11 @@ function transformBoxesProjective<T extends NumArray>(out: T, boxes: ReadonlyNum
       out[i] = Infinity; out[i + 1] = Infinity; out[i + 2] = Infinity;
       out[i + 3] = -Infinity; out[i + 4] = -Infinity; out[i + 5] = -Infinity;
     } else if (!(x1 - x0 + (y1 - y0) + (z1 - z0) < Infinity)) {
-      boundUnbounded(out, i, out, i + 3, x0, y0, z0, x1, y1, z1, m, false, f32);
+      BOX_IN[0] = x0; BOX_IN[1] = y0; BOX_IN[2] = z0; BOX_IN[3] = x1; BOX_IN[4] = y1; BOX_IN[5] = z1;
+      boundUnbounded(out, i, out, i + 3, m, false, f32);
     } else {
-      boundCorners(out, i, out, i + 3, x0, y0, z0, x1, y1, z1, m, f32);
+      BOX_IN[0] = x0; BOX_IN[1] = y0; BOX_IN[2] = z0; BOX_IN[3] = x1; BOX_IN[4] = y1; BOX_IN[5] = z1;
+      boundCorners(out, i, out, i + 3, m, f32);
     }
   }
   return out;

@@ -26,7 +26,7 @@ import type { RayLike } from '../geometry/ray.js';
 import { RAY_FAR_PAD } from '../geometry/aabb.js';
 import { CULL_PAD, CULL_PAD_FLOOR } from '../geometry/frustum.js';
 import type { FrustumLike } from '../geometry/frustum.js';
-import { AFFINE_SUM_ERROR, F32_STEP, FLOAT32_TINY, boundAffineTight, boundUnbounded } from '../geometry/boxbound.js';
+import { AFFINE_SUM_ERROR, BOX_IN, F32_STEP, FLOAT32_TINY, boundAffineTight, boundUnbounded } from '../geometry/boxbound.js';
 import * as batch from './batch.js';
 import { SIMD_MODULE_BASE64 } from './simd-module.js';
 import { simdSwitch } from './simd-switch.js';
@@ -97,7 +97,8 @@ function instantiate(bytes: number): WebAssembly.Memory {
   // the JS cold path of transformBoxes for one box with an infinite or NaN side, as in batch
   const unbounded = (from: number, to: number): void => {
     const i = from >> 2, o = to >> 2;
-    boundUnbounded(heap, o, heap, o + 3, heap[i], heap[i + 1], heap[i + 2], heap[i + 3], heap[i + 4], heap[i + 5], state.m as ReadonlyNumArray, true, true);
+    for (let k = 0; k < 6; k++) BOX_IN[k] = heap[i + k];
+    boundUnbounded(heap, o, heap, o + 3, state.m as ReadonlyNumArray, true, true);
   };
   // the JS cold path of transformBoxes for one box with a bound the fast rounding leaves undecided, as in batch
   const tight = (from: number, to: number): void => {
