@@ -271,7 +271,8 @@ export function transform<T extends MutableAABBLike>(out: T, box: AABBLike, m: R
       fz = Math.fround(g + Math.max(F32_STEP * Math.abs(g), FLOAT32_TINY) * +(d > 0));
       // a bound at ±Infinity (rounded there unchecked, or NaN from a step off it) goes cold too
       if (ok === 0 || !(fx - nx + (fy - ny) + (fz - nz) < Infinity)) {
-        boundAffineTight(out.min, 0, out.max, 0, lo, 0, hi, 0, m);
+        BOX_IN[0] = x0; BOX_IN[1] = y0; BOX_IN[2] = z0; BOX_IN[3] = x1; BOX_IN[4] = y1; BOX_IN[5] = z1;
+        boundAffineTight(out.min, 0, out.max, 0, m);
         return out;
       }
     }

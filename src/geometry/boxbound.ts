@@ -47,7 +47,7 @@ export function storeAxis(lo: NumArray, li: number, hi: NumArray, hj: number, n:
  * tests that check them bit for bit: docs/box-bounds.md). Its error bound is AFFINE_SUM_ERROR above.
  */
 /**
- * The box argument of {@link boundUnbounded} and {@link boundCorners}, written by the caller just before
+ * The box argument of {@link boundUnbounded}, {@link boundCorners} and {@link boundAffineTight}, written by the caller just before
  * the call: `[x0, y0, z0, x1, y1, z1]`, the minimum corner at offset {@link BOX_MIN}, the maximum at
  * {@link BOX_MAX} (a scratch record, read before anything is written, so the destination may be the box).
  */
@@ -208,20 +208,14 @@ function tightSum(a: number, b: number, c: number, d: number, up: boolean): numb
 }
 
 /**
- * The cold path of the tightest affine bound for a finite box and affine `m`, the box read from
- * `src[srcLo..srcLo+2]` (minimum) and `src2[srcHi..srcHi+2]` (maximum) before anything is written (so
- * it may be the destination): each bound's four terms summed exactly and rounded outward to float32
- * when the box and `m`'s affine entries are float32 values; otherwise the padded bound. Writes float32
- * values (docs/box-bounds.md).
+ * The cold path of the tightest affine bound for the finite box in {@link BOX_IN} and an affine `m`:
+ * each bound's four terms summed exactly and rounded outward to float32 when the box and `m`'s affine
+ * entries are float32 values; otherwise the padded bound. Writes float32 values (docs/box-bounds.md).
  */
-export function boundAffineTight(
-  lo: NumArray, loAt: number, hi: NumArray, hiAt: number,
-  src: ReadonlyNumArray, srcLo: number, src2: ReadonlyNumArray, srcHi: number, m: ReadonlyNumArray,
-): void {
-  const fr = Math.fround;
-  const x0 = src[srcLo], y0 = src[srcLo + 1], z0 = src[srcLo + 2], x1 = src2[srcHi], y1 = src2[srcHi + 1], z1 = src2[srcHi + 2];
-  let exact = (src instanceof Float32Array && src2 instanceof Float32Array) ||
-    (fr(x0) === x0 && fr(y0) === y0 && fr(z0) === z0 && fr(x1) === x1 && fr(y1) === y1 && fr(z1) === z1);
+export function boundAffineTight(lo: NumArray, loAt: number, hi: NumArray, hiAt: number, m: ReadonlyNumArray): void {
+  const fr = Math.fround, box = BOX_IN;
+  const x0 = box[BOX_MIN], y0 = box[BOX_MIN + 1], z0 = box[BOX_MIN + 2], x1 = box[BOX_MAX], y1 = box[BOX_MAX + 1], z1 = box[BOX_MAX + 2];
+  let exact = fr(x0) === x0 && fr(y0) === y0 && fr(z0) === z0 && fr(x1) === x1 && fr(y1) === y1 && fr(z1) === z1;
   if (exact && !(m instanceof Float32Array)) for (let k = 0; k < 15 && exact; k++) if ((k & 3) !== 3 && fr(m[k]) !== m[k]) exact = false;
   for (let i = 0; i < 3; i++) {
     const kx = m[i], ky = m[4 + i], kz = m[8 + i], t = m[12 + i];

@@ -103,7 +103,8 @@ function instantiate(bytes: number): WebAssembly.Memory {
   // the JS cold path of transformBoxes for one box with a bound the fast rounding leaves undecided, as in batch
   const tight = (from: number, to: number): void => {
     const i = from >> 2, o = to >> 2;
-    boundAffineTight(heap, o, heap, o + 3, heap, i, heap, i + 3, state.m as ReadonlyNumArray);
+    for (let k = 0; k < 6; k++) BOX_IN[k] = heap[i + k];
+    boundAffineTight(heap, o, heap, o + 3, state.m as ReadonlyNumArray);
   };
   state.k = new WebAssembly.Instance(compile(), { env: { memory, unbounded, tight } }).exports as unknown as Exports;
   // transformBoxes's rounding reads boxbound.ts's constants from here (the rule stays there)
