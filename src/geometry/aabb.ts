@@ -218,8 +218,8 @@ export function transform<T extends MutableAABBLike>(out: T, box: AABBLike, m: R
     BOX_IN[0] = x0; BOX_IN[1] = y0; BOX_IN[2] = z0; BOX_IN[3] = x1; BOX_IN[4] = y1; BOX_IN[5] = z1;
     boundUnbounded(out.min, 0, out.max, 0, m, affine, f32);
   } else if (affine) {
-    // Arvo's affine bound: keep in sync with src/kernels/batch.ts:transformBoxes and simd.wat's
-    // transformBoxes (docs/box-bounds.md says why it is written out); checked bit for bit by
+    // Arvo's affine bound: keep in sync with src/kernels/batch.ts:transformBoxes (docs/box-bounds.md
+    // says why it is written out); checked bit for bit by
     // test/kernels/batch.test.ts "batch.transformBoxes equals aabb.transform exactly" and
     // test/fuzz/geometry.fuzz.test.ts "transformBoxes equals aabb.transform per box"
     const m0 = m[0], m1 = m[1], m2 = m[2], m4 = m[4], m5 = m[5], m6 = m[6];

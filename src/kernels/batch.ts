@@ -26,12 +26,14 @@ import type { FrustumLike } from '../geometry/frustum.js';
 const W_ZERO = /*@__PURE__*/ new Float64Array(3);
 
 /**
- * Points `p` mapped by `m` with the divide by `w` (as `vec3.transformPoint`): `out_i = (M·(p_i, 1)).xyz / w`.
- * When `m`'s last row is `0 0 0 1` (affine) the divide is skipped; that test is made once per
- * call. A point with `w = 0` becomes the point at infinity in the direction of `(M·(p, 1)).xyz`
- * (each nonzero component ±Infinity, zero components 0), as `vec3.transformPoint`. Returns `out`.
+ * Points `p` mapped by `m` with the divide by `w`, point for point exactly `vec3.transformPoint`:
+ * `out_i = (M·(p_i, 1)).xyz / w`. When `m`'s last row is `0 0 0 1` (affine, tested once per call) the
+ * divide is skipped. A point with `w = 0` becomes the point at infinity in the direction of
+ * `(M·(p, 1)).xyz` (each nonzero component ±Infinity, zero components 0). Returns `out`.
  */
 export function transformPoints<T extends NumArray>(out: T, points: ReadonlyNumArray, m: ReadonlyNumArray, count?: number): T {
+  // keep in sync with src/kernels/simd.wat's transformPoints; checked bit for bit by
+  // test/kernels/simd.test.ts "simd transforms equal the batch kernels bit for bit"
   const n = 3 * checkCount('batch.transformPoints', count, available(points.length, out.length, 3));
   const m0 = m[0], m1 = m[1], m2 = m[2], m3 = m[3], m4 = m[4], m5 = m[5], m6 = m[6], m7 = m[7];
   const m8 = m[8], m9 = m[9], m10 = m[10], m11 = m[11], m12 = m[12], m13 = m[13], m14 = m[14], m15 = m[15];
@@ -66,8 +68,13 @@ export function transformPoints<T extends NumArray>(out: T, points: ReadonlyNumA
   return out;
 }
 
-/** Vectors `v` mapped by `m`'s upper 3×3 (translation and the last row ignored, as `vec3.transformVector`). Returns `out`. */
+/**
+ * Vectors mapped by `m`'s upper 3×3 (translation and the last row ignored), vector for vector exactly
+ * `vec3.transformVector`. Returns `out`.
+ */
 export function transformVectors<T extends NumArray>(out: T, vectors: ReadonlyNumArray, m: ReadonlyNumArray, count?: number): T {
+  // keep in sync with src/kernels/simd.wat's transformVectors; checked bit for bit by
+  // test/kernels/simd.test.ts "simd transforms equal the batch kernels bit for bit"
   const n = 3 * checkCount('batch.transformVectors', count, available(vectors.length, out.length, 3));
   const m0 = m[0], m1 = m[1], m2 = m[2], m4 = m[4], m5 = m[5], m6 = m[6], m8 = m[8], m9 = m[9], m10 = m[10];
   for (let i = 0; i < n; i += 3) {
@@ -91,7 +98,8 @@ export function transformNormals<T extends NumArray>(out: T, normals: ReadonlyNu
   const a0 = m[0], a1 = m[1], a2 = m[2], b0 = m[4], b1 = m[5], b2 = m[6], c0 = m[8], c1 = m[9], c2 = m[10];
   // columns of the cofactor matrix: b×c, c×a, a×b, once per call (vec3.transformNormal per element
   // would recompute them per normal). keep in sync with src/core/vec3.ts:transformNormal; checked
-  // bit for bit by test/kernels/batch.test.ts "transformNormals = vec3.transformNormal per element"
+  // bit for bit by test/kernels/batch.test.ts "transformNormals = vec3.transformNormal per element";
+  // and with src/kernels/simd.wat's transformNormals: test/kernels/simd.test.ts "simd transforms equal the batch kernels bit for bit"
   const k0 = b1 * c2 - b2 * c1, k1 = b2 * c0 - b0 * c2, k2 = b0 * c1 - b1 * c0;
   const l0 = c1 * a2 - c2 * a1, l1 = c2 * a0 - c0 * a2, l2 = c0 * a1 - c1 * a0;
   const p0 = a1 * b2 - a2 * b1, p1 = a2 * b0 - a0 * b2, p2 = a0 * b1 - a1 * b0;
@@ -114,19 +122,13 @@ export function transformNormals<T extends NumArray>(out: T, normals: ReadonlyNu
 }
 
 /**
- * Boxes (6 floats each: `minx miny minz maxx maxy maxz`) mapped by `m`, each written as the
- * bound of its image, exactly as `aabb.transform` (bit for bit: into a `Float32Array`, for an
- * affine `m` and float32 values, the tightest float32 box that contains the exact image, else the
- * outward-rounded double bound; a `Float64Array` or plain-array `out` keeps the double bound):
- * Arvo's min/max form for an affine `m` (chosen once per call), eight corners with the w-divide for
- * a projective one (the infinite box when the box reaches `w = 0`). Empty boxes stay empty; boxes
- * with an infinite side follow `aabb.transform`'s rule. Returns `out`.
- *
- * @param out packed boxes written (may be `boxes` itself)
- * @param boxes packed boxes read
- * @param m column-major 4×4 matrix
+ * Boxes (6 numbers each: `minx miny minz maxx maxy maxz`) mapped by `m`, box for box exactly
+ * `aabb.transform`: into a `Float32Array` with float32 inputs and an affine `m`, the tightest float32
+ * box containing the exact image, else the outward-rounded double bound; a `Float64Array` or plain
+ * `out` keeps the double bound. Arvo's min/max sums for an affine `m` (tested once per call), the
+ * eight divided corners for a projective one (the infinite box where a box reaches `w = 0`). Empty
+ * boxes stay empty. Returns `out`. Conservative results: docs/conventions.md; docs/box-bounds.md.
  * @param count number of boxes (default: as many as `boxes` and `out` both hold)
- * @returns `out`
  */
 // Arvo, "Transforming Axis-Aligned Bounding Boxes", Graphics Gems (1990).
 export function transformBoxes<T extends NumArray>(out: T, boxes: ReadonlyNumArray, m: ReadonlyNumArray, count?: number): T {
@@ -135,7 +137,7 @@ export function transformBoxes<T extends NumArray>(out: T, boxes: ReadonlyNumArr
   if (!(m[3] === 0 && m[7] === 0 && m[11] === 0 && m[15] === 1)) return transformBoxesProjective(out, boxes, m, n, f32);
   const m0 = m[0], m1 = m[1], m2 = m[2], m4 = m[4], m5 = m[5], m6 = m[6];
   const m8 = m[8], m9 = m[9], m10 = m[10], m12 = m[12], m13 = m[13], m14 = m[14];
-  // per-axis error weights of the outward rounding (boxbound.ts): |m_ij| and |t_i|
+  // per-axis error weights of the outward rounding (docs/box-bounds.md): |m_ij| and |t_i|
   const a0 = Math.abs(m0), a1 = m1 < 0 ? -m1 : m1, a2 = m2 < 0 ? -m2 : m2, a4 = m4 < 0 ? -m4 : m4;
   const a5 = Math.abs(m5), a6 = m6 < 0 ? -m6 : m6, a8 = m8 < 0 ? -m8 : m8, a9 = m9 < 0 ? -m9 : m9;
   const a10 = Math.abs(m10), a12 = m12 < 0 ? -m12 : m12, a13 = m13 < 0 ? -m13 : m13, a14 = m14 < 0 ? -m14 : m14;
@@ -151,9 +153,12 @@ export function transformBoxes<T extends NumArray>(out: T, boxes: ReadonlyNumArr
       boundUnbounded(out, i, out, i + 3, m, true, f32);
       continue;
     }
-    // Arvo's affine bound: keep in sync with src/geometry/aabb.ts:transform (boxbound.ts says why it
-    // is written twice); checked bit for bit by test/kernels/batch.test.ts "batch.transformBoxes
-    // equals aabb.transform exactly" and test/fuzz/geometry.fuzz.test.ts "transformBoxes equals aabb.transform per box"
+    // Arvo's affine bound: keep in sync with src/geometry/aabb.ts:transform (docs/box-bounds.md says
+    // why it is written out); checked bit for bit by test/kernels/batch.test.ts "batch.transformBoxes
+    // equals aabb.transform exactly" and test/fuzz/geometry.fuzz.test.ts "transformBoxes equals
+    // aabb.transform per box"; and with src/kernels/simd.wat's transformBoxes (its `(; tightest box ;)` block for
+    // the `if (f32)` one below): test/kernels/simd.test.ts "simd.transformBoxes rounds to the tightest float32 box as
+    // batch does" and "simd transforms equal the batch kernels bit for bit"
     let a: number, b: number;
     a = m0 * x0; b = m0 * x1;
     let nx = a < b ? a : b, fx = a < b ? b : a;
@@ -176,7 +181,7 @@ export function transformBoxes<T extends NumArray>(out: T, boxes: ReadonlyNumArr
     nx += m12; ny += m13; nz += m14;
     fx += m12; fy += m13; fz += m14;
     if (f32) {
-      // the tightest float32 box (boxbound.ts has the argument): the sum's double error e, each
+      // the tightest float32 box (docs/box-bounds.md has the argument): the sum's double error e, each
       // bound rounded to its nearest float32 g and stepped outward when v − g shows the exact bound
       // is beyond g; undecided (|v − g| ≤ e) or beyond the float32 range, the exact cold path
       const sx = Math.abs(x0) + Math.abs(x1);
@@ -212,6 +217,7 @@ export function transformBoxes<T extends NumArray>(out: T, boxes: ReadonlyNumArr
   return out;
 }
 
+/** {@link transformBoxes} for a projective `m`, over the first `n` numbers (whole boxes) of `boxes`. */
 function transformBoxesProjective<T extends NumArray>(out: T, boxes: ReadonlyNumArray, m: ReadonlyNumArray, n: number, f32: boolean): T {
   for (let i = 0; i < n; i += 6) {
     const x0 = boxes[i], y0 = boxes[i + 1], z0 = boxes[i + 2], x1 = boxes[i + 3], y1 = boxes[i + 4], z1 = boxes[i + 5];
@@ -230,14 +236,10 @@ function transformBoxesProjective<T extends NumArray>(out: T, boxes: ReadonlyNum
 }
 
 /**
- * One ray against many boxes (6 floats each): `outT[i]` is the entry distance into box `i` in
- * `[0, ray.tMax]` or `Infinity` on a miss, exactly as `aabb.intersectRay` (the same padded,
- * NaN-safe slab test, `tMax` padded alike, with `1/d` taken once per call). Returns the number of hits.
- * A NaN in the ray's origin, direction or `tMax` misses every box.
- *
+ * One ray against many boxes (6 numbers each): `outT[i]` is the entry distance into box `i` in
+ * `[0, ray.tMax]`, or `Infinity` on a miss, box for box exactly `aabb.intersectRay` (the same padded,
+ * NaN-safe slab test, with `1/d` taken once per call). A NaN in the ray misses every box.
  * @param outT one distance per box written (a `Float64Array` keeps the doubles)
- * @param ray origin, direction and `tMax`
- * @param boxes packed boxes
  * @param count number of boxes (default: as many as `boxes` and `outT` both hold)
  * @returns the number of hits
  */
@@ -257,8 +259,10 @@ export function intersectRayBoxes(outT: NumArray, ray: RayLike, boxes: ReadonlyN
   const nzo = iz >= 0 ? 2 : 5, fzo = 7 - nzo;
   let hits = 0;
   // the slab test of aabb.intersectRay per box: keep in sync with src/geometry/aabb.ts:intersectRay;
-  // checked bit for bit by test/fuzz/geometry.fuzz.test.ts "intersectRay, intersectRayInverse and batch.intersectRayBoxes agree bit for bit"
-  // and test/kernels/batch.test.ts "batch.intersectRayBoxes equals aabb.intersectRay exactly"
+  // checked bit for bit by test/fuzz/geometry.fuzz.test.ts "intersectRay, intersectRayInverse and
+  // batch.intersectRayBoxes agree bit for bit" and test/kernels/batch.test.ts "batch.intersectRayBoxes
+  // equals aabb.intersectRay exactly"; and with src/kernels/simd.wat's intersectRayBoxes:
+  // test/kernels/simd.test.ts "simd.intersectRayBoxes equals batch.intersectRayBoxes bit for bit"
   for (let i = 0, j = 0; i < n; i += 6, j++) {
     let t0 = 0, t1 = tFar;
     let tn = (boxes[i + nxo] - ox) * ix, tf = (boxes[i + fxo] - ox) * ix * RAY_FAR_PAD;
@@ -284,18 +288,12 @@ export function intersectRayBoxes(outT: NumArray, ray: RayLike, boxes: ReadonlyN
 
 
 /**
- * The nearest triangle of an indexed mesh that the ray meets: `positions` packed `x, y, z` per
- * vertex, `indices` three vertex indices per triangle (counter-clockwise = front, though both sides
- * are hit). `outHit` (5 numbers, e.g. a `Float64Array(5)`) gets `[triangle index, t, b0, b1, b2]`
- * (the barycentric weights of the triangle's vertices in index order), or `[-1, Infinity, …]` with
- * the weights untouched on a miss. Returns the triangle index or −1.
- *
- * The same answer, bit for bit, as a loop keeping the smallest `triangle.intersectRay` over the
- * triangles (ties in `t` go to the lowest index): the same watertight test, here with the ray's
- * frame made once per call and `tMax` shrunk to the nearest hit so far. `count` (default
- * `floor(indices.length / 3)`) is checked by `scalar.checkCount`. Indices are not checked: an index
- * past the end of `positions` reads `undefined`, so that triangle never hits (it cannot give a
- * wrong hit); an O(count) pass to reject it would cost what the test itself costs.
+ * The nearest triangle of an indexed mesh that the ray meets (both sides hit): `positions` packed
+ * `x, y, z` per vertex, `indices` three per triangle. `outHit` (5 numbers) gets `[triangle index, t, b0,
+ * b1, b2]` (barycentric weights in index order), or `[-1, Infinity, …]` with the weights untouched on a
+ * miss. Returns the index or −1. Bit for bit a loop keeping the smallest `triangle.intersectRay` (ties
+ * go to the lowest index; docs/triangle.md). `count` defaults to `floor(indices.length / 3)`. Indices
+ * are not checked: one past the end of `positions` reads `undefined`, so that triangle never hits.
  */
 // Woop, Benthin, Wald, "Watertight Ray/Triangle Intersection", JCGT 2(1) 2013.
 export function intersectRayTriangles(outHit: NumArray, ray: RayLike, positions: ReadonlyNumArray, indices: ReadonlyNumArray, count?: number): number {
@@ -385,29 +383,36 @@ export function cullBoxes(outMask: Uint8Array, frustum: FrustumLike, boxes: Read
   const ix5 = x5 > 0 ? 3 : 0, iy5 = y5 > 0 ? 4 : 1, iz5 = z5 > 0 ? 5 : 2;
   // keep in sync with frustum.intersectsAABB (pad CULL_PAD = 2^-23, floor CULL_PAD_FLOOR = 2^-80; same
   // arithmetic in the same order, planes unrolled with their nearest-corner offsets chosen once);
-  // checked bit for bit by test/kernels/batch.test.ts "gives, box for box, the answer of frustum.intersectsAABB"
+  // checked bit for bit by test/kernels/batch.test.ts "gives, box for box, the answer of frustum.intersectsAABB";
+  // and with src/kernels/simd.wat's cullBoxes: test/kernels/simd.test.ts "simd.cullBoxes equals batch.cullBoxes bit for bit"
   let kept = 0;
   for (let i = 0, j = 0; j < n; i += 6, j++) {
     if (boxes[i] > boxes[i + 3] || boxes[i + 1] > boxes[i + 4] || boxes[i + 2] > boxes[i + 5]) { outMask[j] = 0; continue; }
     let a: number, b: number, c: number, s: number;
     a = x0 * boxes[i + ix0]; b = y0 * boxes[i + iy0]; c = z0 * boxes[i + iz0];
     s = a + b + c + d0;
-    if (s < 0 && s + 1.1920928955078125e-7 * ((a < 0 ? -a : a) + (b < 0 ? -b : b) + (c < 0 ? -c : c) + (d0 < 0 ? -d0 : d0)) < -8.271806125530277e-25) { outMask[j] = 0; continue; }
+    if (s < 0 && s + 1.1920928955078125e-7 * ((a < 0 ? -a : a) + (b < 0 ? -b : b) + (c < 0 ? -c : c) + (d0 < 0 ? -d0 : d0))
+      < -8.271806125530277e-25) { outMask[j] = 0; continue; }
     a = x1 * boxes[i + ix1]; b = y1 * boxes[i + iy1]; c = z1 * boxes[i + iz1];
     s = a + b + c + d1;
-    if (s < 0 && s + 1.1920928955078125e-7 * ((a < 0 ? -a : a) + (b < 0 ? -b : b) + (c < 0 ? -c : c) + (d1 < 0 ? -d1 : d1)) < -8.271806125530277e-25) { outMask[j] = 0; continue; }
+    if (s < 0 && s + 1.1920928955078125e-7 * ((a < 0 ? -a : a) + (b < 0 ? -b : b) + (c < 0 ? -c : c) + (d1 < 0 ? -d1 : d1))
+      < -8.271806125530277e-25) { outMask[j] = 0; continue; }
     a = x2 * boxes[i + ix2]; b = y2 * boxes[i + iy2]; c = z2 * boxes[i + iz2];
     s = a + b + c + d2;
-    if (s < 0 && s + 1.1920928955078125e-7 * ((a < 0 ? -a : a) + (b < 0 ? -b : b) + (c < 0 ? -c : c) + (d2 < 0 ? -d2 : d2)) < -8.271806125530277e-25) { outMask[j] = 0; continue; }
+    if (s < 0 && s + 1.1920928955078125e-7 * ((a < 0 ? -a : a) + (b < 0 ? -b : b) + (c < 0 ? -c : c) + (d2 < 0 ? -d2 : d2))
+      < -8.271806125530277e-25) { outMask[j] = 0; continue; }
     a = x3 * boxes[i + ix3]; b = y3 * boxes[i + iy3]; c = z3 * boxes[i + iz3];
     s = a + b + c + d3;
-    if (s < 0 && s + 1.1920928955078125e-7 * ((a < 0 ? -a : a) + (b < 0 ? -b : b) + (c < 0 ? -c : c) + (d3 < 0 ? -d3 : d3)) < -8.271806125530277e-25) { outMask[j] = 0; continue; }
+    if (s < 0 && s + 1.1920928955078125e-7 * ((a < 0 ? -a : a) + (b < 0 ? -b : b) + (c < 0 ? -c : c) + (d3 < 0 ? -d3 : d3))
+      < -8.271806125530277e-25) { outMask[j] = 0; continue; }
     a = x4 * boxes[i + ix4]; b = y4 * boxes[i + iy4]; c = z4 * boxes[i + iz4];
     s = a + b + c + d4;
-    if (s < 0 && s + 1.1920928955078125e-7 * ((a < 0 ? -a : a) + (b < 0 ? -b : b) + (c < 0 ? -c : c) + (d4 < 0 ? -d4 : d4)) < -8.271806125530277e-25) { outMask[j] = 0; continue; }
+    if (s < 0 && s + 1.1920928955078125e-7 * ((a < 0 ? -a : a) + (b < 0 ? -b : b) + (c < 0 ? -c : c) + (d4 < 0 ? -d4 : d4))
+      < -8.271806125530277e-25) { outMask[j] = 0; continue; }
     a = x5 * boxes[i + ix5]; b = y5 * boxes[i + iy5]; c = z5 * boxes[i + iz5];
     s = a + b + c + d5;
-    if (s < 0 && s + 1.1920928955078125e-7 * ((a < 0 ? -a : a) + (b < 0 ? -b : b) + (c < 0 ? -c : c) + (d5 < 0 ? -d5 : d5)) < -8.271806125530277e-25) { outMask[j] = 0; continue; }
+    if (s < 0 && s + 1.1920928955078125e-7 * ((a < 0 ? -a : a) + (b < 0 ? -b : b) + (c < 0 ? -c : c) + (d5 < 0 ? -d5 : d5))
+      < -8.271806125530277e-25) { outMask[j] = 0; continue; }
     outMask[j] = 1;
     kept++;
   }

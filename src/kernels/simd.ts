@@ -37,6 +37,7 @@ const PROBE = [
   0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 253, 12, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 253, 246, 1, 11,
 ];
 
+/** True when this engine validates a module using f64x2 (WebAssembly SIMD); false, never a throw, otherwise. */
 function probe(): boolean {
   try {
     return typeof WebAssembly === 'object' && WebAssembly.validate(new Uint8Array(PROBE));
@@ -79,6 +80,7 @@ interface Instance {
 const instances = new WeakMap<ArrayBufferLike, Instance>();
 let compiled: WebAssembly.Module | undefined;
 
+/** The module of simd-module.ts, compiled synchronously once and cached. */
 function compile(): WebAssembly.Module {
   if (compiled === undefined) {
     const text = atob(SIMD_MODULE_BASE64);
@@ -89,6 +91,10 @@ function compile(): WebAssembly.Module {
   return compiled;
 }
 
+/**
+ * A new instance on a fixed memory of at least `bytes` bytes (whole pages, never grown), its cold-path
+ * imports bound and its rounding constants written; registered in `instances` by its buffer.
+ */
 function instantiate(bytes: number): WebAssembly.Memory {
   const pages = Math.max(1, Math.ceil(bytes / PAGE));
   const memory = new WebAssembly.Memory({ initial: pages, maximum: pages });
@@ -129,9 +135,12 @@ export interface SimdArena {
    * the padding counts against the capacity. Throws `RangeError` when the arena cannot hold it.
    */
   alloc(length: number): Float32Array;
-  /** A zeroed `Float64Array` of `length` elements (2 float32 elements of capacity each), e.g. hit distances. */
+  /** A zeroed `Float64Array` of `length` elements (2 float32 elements of capacity each), e.g. hit distances; `RangeError` as {@link alloc}. */
   allocF64(length: number): Float64Array;
-  /** A zeroed `Uint8Array` of `length` bytes (a quarter float32 element of capacity each, rounded up to 16 bytes), e.g. a culling mask. */
+  /**
+   * A zeroed `Uint8Array` of `length` bytes (a quarter float32 element of capacity each, rounded up to
+   * 16 bytes), e.g. a culling mask; `RangeError` as {@link alloc}.
+   */
   allocU8(length: number): Uint8Array;
 }
 
@@ -145,6 +154,7 @@ class Arena implements SimdArena {
     this.memory = supported && simdSwitch.enabled ? instantiate(SCRATCH + 4 * capacity) : undefined;
   }
 
+  /** Reserves `length` elements of `size` bytes, 16-byte aligned: their byte offset; `RangeError` when bad or too many. */
   private take(where: string, length: number, size: number): number {
     if (typeof length !== 'number' || !Number.isInteger(length) || length < 0) {
       throw new RangeError(`${where}: length must be a non-negative integer, got ${String(length)}`);
@@ -203,12 +213,16 @@ function placed(out: ArrayBufferView, outBytes: number, input: ArrayBufferView, 
   return s;
 }
 
+/** Writes `m[0..15]` as doubles to the instance's scratch, where the kernels read the matrix. */
 function loadMatrix(s: Instance, m: ReadonlyNumArray): void {
   const f = s.scratch;
   for (let k = 0; k < 16; k++) f[k] = m[k];
 }
 
-/** As `batch.transformPoints` (the divide by `w`, the `w = 0` rule); SIMD for affine and projective `m`. Returns `out`. */
+/**
+ * As `batch.transformPoints`, bit for bit (the divide by `w`, the `w = 0` rule); SIMD for affine and
+ * projective `m` when `points` and `out` are `Float32Array`s of one arena. Returns `out`.
+ */
 export function transformPoints<T extends NumArray>(out: T, points: ReadonlyNumArray, m: ReadonlyNumArray, count?: number): T {
   const n = checkCount('simd.transformPoints', count, available(points.length, out.length, 3));
   const s = out instanceof Float32Array && points instanceof Float32Array ? placed(out, 12 * n, points, 12 * n, n) : undefined;
@@ -218,7 +232,7 @@ export function transformPoints<T extends NumArray>(out: T, points: ReadonlyNumA
   return out;
 }
 
-/** As `batch.transformVectors` (`m`'s upper 3×3). Returns `out`. */
+/** As `batch.transformVectors`, bit for bit (`m`'s upper 3×3); SIMD when both arrays are of one arena. Returns `out`. */
 export function transformVectors<T extends NumArray>(out: T, vectors: ReadonlyNumArray, m: ReadonlyNumArray, count?: number): T {
   const n = checkCount('simd.transformVectors', count, available(vectors.length, out.length, 3));
   const s = out instanceof Float32Array && vectors instanceof Float32Array ? placed(out, 12 * n, vectors, 12 * n, n) : undefined;
@@ -228,7 +242,10 @@ export function transformVectors<T extends NumArray>(out: T, vectors: ReadonlyNu
   return out;
 }
 
-/** As `batch.transformNormals` (inverse transpose by cofactors, normalized). Returns `out`. */
+/**
+ * As `batch.transformNormals`, bit for bit (inverse transpose by cofactors, normalized); SIMD when both
+ * arrays are of one arena. Returns `out`.
+ */
 export function transformNormals<T extends NumArray>(out: T, normals: ReadonlyNumArray, m: ReadonlyNumArray, count?: number): T {
   const n = checkCount('simd.transformNormals', count, available(normals.length, out.length, 3));
   const s = out instanceof Float32Array && normals instanceof Float32Array ? placed(out, 12 * n, normals, 12 * n, n) : undefined;
@@ -239,7 +256,7 @@ export function transformNormals<T extends NumArray>(out: T, normals: ReadonlyNu
 }
 
 /**
- * As `batch.transformBoxes`, bit for bit: the tightest float32 box of each image (boxbound.ts).
+ * As `batch.transformBoxes`, bit for bit: the tightest float32 box of each image (docs/box-bounds.md).
  * SIMD for an affine `m`; a box with an infinite or NaN side, or with a bound the fast rounding
  * leaves undecided, takes the JS cold path for that box; a projective `m` runs the whole call in
  * JS. Returns `out`.
@@ -256,9 +273,10 @@ export function transformBoxes<T extends NumArray>(out: T, boxes: ReadonlyNumArr
 }
 
 /**
- * As `batch.intersectRayBoxes`: `outT[i]` the entry distance into box `i` in `[0, ray.tMax]` or
- * `Infinity` (the far pad on `tMax` too, the distance clamped to `tMax`); returns the number of hits. SIMD when `boxes` is an arena `Float32Array` and `outT`
- * a `Float64Array` of the same arena.
+ * As `batch.intersectRayBoxes`, bit for bit: `outT[i]` the entry distance into box `i` in
+ * `[0, ray.tMax]` or `Infinity` (the far pad on `tMax` too, the distance clamped to `tMax`); returns the
+ * number of hits. SIMD when `boxes` is an arena `Float32Array` and `outT` a `Float64Array` of the same
+ * arena.
  */
 export function intersectRayBoxes(outT: NumArray, ray: RayLike, boxes: ReadonlyNumArray, count?: number): number {
   const n = checkCount('simd.intersectRayBoxes', count, available(boxes.length, 6 * outT.length, 6));
@@ -273,7 +291,7 @@ export function intersectRayBoxes(outT: NumArray, ray: RayLike, boxes: ReadonlyN
 }
 
 /**
- * As `batch.cullBoxes` (the padded p-vertex test of `frustum.intersectsAABB`): `outMask[i] = 1`
+ * As `batch.cullBoxes`, bit for bit (the padded p-vertex test of `frustum.intersectsAABB`): `outMask[i] = 1`
  * when box `i` may meet the frustum, `0` when it is provably outside; returns how many are kept.
  * SIMD when `boxes` is an arena `Float32Array` and `outMask` a `Uint8Array` of the same arena.
  */
