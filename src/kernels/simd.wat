@@ -3,7 +3,8 @@
 ;; bit for bit the JS kernel's. Assembled by scripts/wasm.ts (`npm run build:wasm`) into
 ;; src/kernels/simd-module.ts; test/kernels/simd.test.ts fails when that module is stale.
 ;;
-;; Every kernel mirrors its batch.ts counterpart ("keep in sync with batch.<name>"): the same
+;; Every kernel mirrors its batch.ts counterpart ("keep in sync with batch.<name>", marked at the
+;; batch.ts end too, each naming its agreement test in test/kernels/simd.test.ts): the same
 ;; operations in the same order, so the roundings are the same. A JS ternary `a < b ? a : b` is
 ;; `f64x2.pmin b a` and `a < b ? b : a` is `f64x2.pmax a b` (the pseudo-min/max are exactly those
 ;; ternaries, NaN and signed zeros included). The steps a change of batch.ts must be mirrored in
@@ -47,7 +48,8 @@
         (v128.load64_splat (i32.shl (local.get $k) (i32.const 3))))
       (br_if $L (i32.lt_u (local.tee $k (i32.add (local.get $k) (i32.const 1))) (i32.const 16)))))
 
-  ;; keep in sync with batch.transformPoints (affine test, w = 0 rule)
+  ;; keep in sync with src/kernels/batch.ts:transformPoints (affine test, w = 0 rule); checked bit for
+  ;; bit by test/kernels/simd.test.ts "simd transforms equal the batch kernels bit for bit"
   (func (export "transformPoints") (param $pa i32) (param $oa i32) (param $n i32)
     (local $pb i32) (local $ob i32) (local $two i32)
     (local $x v128) (local $y v128) (local $z v128) (local $w v128) (local $w0 v128)
@@ -156,7 +158,8 @@
       (f64x2.mul (local.get $t) (v128.const f64x2 inf inf))
       (f64x2.eq (local.get $t) (v128.const f64x2 0 0))))
 
-  ;; keep in sync with batch.transformVectors
+  ;; keep in sync with src/kernels/batch.ts:transformVectors; checked bit for bit by
+  ;; test/kernels/simd.test.ts "simd transforms equal the batch kernels bit for bit"
   (func (export "transformVectors") (param $pa i32) (param $oa i32) (param $n i32)
     (local $pb i32) (local $ob i32) (local $two i32)
     (local $x v128) (local $y v128) (local $z v128)
@@ -195,7 +198,8 @@
       (local.set $oa (i32.add (local.get $oa) (i32.const 24)))
       (br_if $V (i32.gt_s (local.tee $n (i32.sub (local.get $n) (i32.const 2))) (i32.const 0)))))
 
-  ;; keep in sync with batch.transformNormals (cofactor columns, sign of det, s > 0 rule)
+  ;; keep in sync with src/kernels/batch.ts:transformNormals (cofactor columns, sign of det, s > 0
+  ;; rule); checked bit for bit by test/kernels/simd.test.ts "simd transforms equal the batch kernels bit for bit"
   (func (export "transformNormals") (param $pa i32) (param $oa i32) (param $n i32)
     (local $pb i32) (local $ob i32) (local $two i32)
     (local $a0 f64) (local $a1 f64) (local $a2 f64) (local $b0 f64) (local $b1 f64) (local $b2 f64)
@@ -294,15 +298,21 @@
     (v128.store32_lane offset=16 1 (local.get $o) (f32x4.demote_f64x2_zero (local.get $fy)))
     (v128.store32_lane offset=20 1 (local.get $o) (f32x4.demote_f64x2_zero (local.get $fz))))
 
-  ;; keep in sync with batch.transformBoxes (affine: Arvo's min/max sums; empty and unbounded
-  ;; boxes). Returns 0, or -1 without touching anything when m is projective (the caller then
+  ;; keep in sync with src/kernels/batch.ts:transformBoxes (affine: Arvo's min/max sums; empty and
+  ;; unbounded boxes); checked bit for bit by test/kernels/simd.test.ts "simd transforms equal the batch kernels
+  ;; bit for bit" and "simd.transformBoxes rounds to the tightest float32 box as batch does".
+  ;; Returns 0, or -1 without touching anything when m is projective (the caller then
   ;; runs the JS kernel for the whole call). A box with an infinite or NaN side calls $unbounded.
   (func (export "transformBoxes") (param $pa i32) (param $oa i32) (param $n i32) (result i32)
     (local $pb i32) (local $ob i32) (local $two i32)
     (local $x0 v128) (local $y0 v128) (local $z0 v128) (local $x1 v128) (local $y1 v128) (local $z1 v128)
     (local $a v128) (local $b v128) (local $empty v128) (local $wild v128)
     (local $nx v128) (local $ny v128) (local $nz v128) (local $fx v128) (local $fy v128) (local $fz v128)
-    (local $m0 v128) (local $m1 v128) (local $m2 v128) (local $m4 v128) (local $m5 v128) (local $m6 v128) (local $m8 v128) (local $m9 v128) (local $m10 v128) (local $m12 v128) (local $m13 v128) (local $m14 v128) (local $inf v128) (local $abs0 v128) (local $abs1 v128) (local $abs2 v128) (local $abs4 v128) (local $abs5 v128) (local $abs6 v128) (local $abs8 v128) (local $abs9 v128) (local $abs10 v128) (local $abs12 v128) (local $abs13 v128) (local $abs14 v128) (local $sumError v128) (local $step v128) (local $tiny v128)
+    (local $m0 v128) (local $m1 v128) (local $m2 v128) (local $m4 v128) (local $m5 v128) (local $m6 v128)
+    (local $m8 v128) (local $m9 v128) (local $m10 v128) (local $m12 v128) (local $m13 v128) (local $m14 v128)
+    (local $inf v128) (local $abs0 v128) (local $abs1 v128) (local $abs2 v128) (local $abs4 v128) (local $abs5 v128)
+    (local $abs6 v128) (local $abs8 v128) (local $abs9 v128) (local $abs10 v128) (local $abs12 v128) (local $abs13 v128)
+    (local $abs14 v128) (local $sumError v128) (local $step v128) (local $tiny v128)
     (local $sx v128) (local $sy v128) (local $sz v128) (local $e v128) (local $g v128) (local $d v128) (local $cold v128) (local $ok v128) (local $zero v128)
     (if (i32.eqz (i32.and
           (i32.and (f64.eq (f64.load offset=24 (i32.const 0)) (f64.const 0))
@@ -313,7 +323,7 @@
     (call $splat16)
     ;; loop invariants in locals (loads from memory inside the loop were scheduled at its top and
     ;; spilled each iteration): the matrix splats, the rounding's error weights |m_k| and its
-    ;; constants (boxbound.ts's, written by the caller at doubles 120..122)
+    ;; constants (geometry/boxbound.ts's, written by the caller at doubles 120..122)
     (local.set $m0 (v128.load offset=128 (i32.const 0)))
     (local.set $m1 (v128.load offset=144 (i32.const 0)))
     (local.set $m2 (v128.load offset=160 (i32.const 0)))
@@ -412,7 +422,7 @@
       (local.set $b (f64x2.mul (local.get $m10) (local.get $z1)))
       (local.set $nz (f64x2.add (f64x2.add (local.get $nz) (f64x2.pmin (local.get $b) (local.get $a))) (local.get $m14)))
       (local.set $fz (f64x2.add (f64x2.add (local.get $fz) (f64x2.pmax (local.get $a) (local.get $b))) (local.get $m14)))
-      ;; (; tightest box ;) keep in sync with batch.transformBoxes's `if (f32)` block (the out here
+      ;; (; tightest box ;) keep in sync with src/kernels/batch.ts:transformBoxes's `if (f32)` block (the out here
       ;; is always float32): per axis the sum's error bound e = AFFINE_SUM_ERROR·(|m_i0|·sx +
       ;; |m_i4|·sy + |m_i8|·sz + |t_i|) + FLOAT32_TINY with s = |min| + |max| per input axis; per
       ;; bound v its nearest float32 g (demote, promote), d = v − g; a minimum is
@@ -514,7 +524,8 @@
                 (else
                   (if (i32.wrap_i64 (i64x2.extract_lane 1 (local.get $cold)))
                     (then (call $tight (local.get $pb) (local.get $ob)))
-                    (else (call $storeBox1 (local.get $ob) (local.get $nx) (local.get $ny) (local.get $nz) (local.get $fx) (local.get $fy) (local.get $fz)))))))))
+                    (else (call $storeBox1 (local.get $ob)
+                            (local.get $nx) (local.get $ny) (local.get $nz) (local.get $fx) (local.get $fy) (local.get $fz)))))))))
         (else
           (if (local.get $two)
             (then
@@ -535,8 +546,10 @@
       (br_if $B (i32.gt_s (local.tee $n (i32.sub (local.get $n) (i32.const 2))) (i32.const 0))))
     (i32.const 0))
 
-  ;; keep in sync with batch.intersectRayBoxes (NaN ray, slab planes by direction sign, far pad
-  ;; on every far distance and on tMax, t clamped to [0, tMax]). pa: boxes (float32), oa: distances (float64). Returns the number of hits.
+  ;; keep in sync with src/kernels/batch.ts:intersectRayBoxes (NaN ray, slab planes by direction
+  ;; sign, far pad on every far distance and on tMax, t clamped to [0, tMax]); checked bit for bit by
+  ;; test/kernels/simd.test.ts "simd.intersectRayBoxes equals batch.intersectRayBoxes bit for bit".
+  ;; pa: boxes (float32), oa: distances (float64). Returns the number of hits.
   (func (export "intersectRayBoxes") (param $pa i32) (param $oa i32) (param $n i32) (result i32)
     (local $pb i32) (local $ob i32) (local $two i32) (local $k i32)
     (local $ox f64) (local $oy f64) (local $oz f64) (local $ix f64) (local $iy f64) (local $iz f64)
@@ -587,27 +600,33 @@
       (local.set $ob (select (i32.add (local.get $oa) (i32.const 8)) (local.get $oa) (local.get $two)))
       ;; t0 = tn > t0 ? tn : t0 is pmax(t0, tn); t1 = tf < t1 ? tf : t1 is pmin(t1, tf)
       (local.set $t0 (f64x2.pmax (v128.const f64x2 0 0)
-        (f64x2.mul (f64x2.sub (f64x2.promote_low_f32x4 (v128.load32_lane 1 (i32.add (local.get $pb) (local.get $nxo)) (v128.load32_zero (i32.add (local.get $pa) (local.get $nxo)))))
+        (f64x2.mul (f64x2.sub (f64x2.promote_low_f32x4 (v128.load32_lane 1 (i32.add (local.get $pb) (local.get $nxo))
+                                                         (v128.load32_zero (i32.add (local.get $pa) (local.get $nxo)))))
                               (v128.load offset=448 (i32.const 0)))
                    (v128.load offset=496 (i32.const 0)))))
       (local.set $t1 (f64x2.pmin (v128.load offset=560 (i32.const 0))
-        (f64x2.mul (f64x2.mul (f64x2.sub (f64x2.promote_low_f32x4 (v128.load32_lane 1 (i32.add (local.get $pb) (local.get $fxo)) (v128.load32_zero (i32.add (local.get $pa) (local.get $fxo)))))
+        (f64x2.mul (f64x2.mul (f64x2.sub (f64x2.promote_low_f32x4 (v128.load32_lane 1 (i32.add (local.get $pb) (local.get $fxo))
+                                                                    (v128.load32_zero (i32.add (local.get $pa) (local.get $fxo)))))
                                             (v128.load offset=448 (i32.const 0)))
                                  (v128.load offset=496 (i32.const 0))) (v128.load offset=416 (i32.const 0)))  (; far pad ;)))
       (local.set $t0 (f64x2.pmax (local.get $t0)
-        (f64x2.mul (f64x2.sub (f64x2.promote_low_f32x4 (v128.load32_lane 1 (i32.add (local.get $pb) (local.get $nyo)) (v128.load32_zero (i32.add (local.get $pa) (local.get $nyo)))))
+        (f64x2.mul (f64x2.sub (f64x2.promote_low_f32x4 (v128.load32_lane 1 (i32.add (local.get $pb) (local.get $nyo))
+                                                         (v128.load32_zero (i32.add (local.get $pa) (local.get $nyo)))))
                               (v128.load offset=464 (i32.const 0)))
                    (v128.load offset=512 (i32.const 0)))))
       (local.set $t1 (f64x2.pmin (local.get $t1)
-        (f64x2.mul (f64x2.mul (f64x2.sub (f64x2.promote_low_f32x4 (v128.load32_lane 1 (i32.add (local.get $pb) (local.get $fyo)) (v128.load32_zero (i32.add (local.get $pa) (local.get $fyo)))))
+        (f64x2.mul (f64x2.mul (f64x2.sub (f64x2.promote_low_f32x4 (v128.load32_lane 1 (i32.add (local.get $pb) (local.get $fyo))
+                                                                    (v128.load32_zero (i32.add (local.get $pa) (local.get $fyo)))))
                                             (v128.load offset=464 (i32.const 0)))
                                  (v128.load offset=512 (i32.const 0))) (v128.load offset=416 (i32.const 0)))  (; far pad ;)))
       (local.set $t0 (f64x2.pmax (local.get $t0)
-        (f64x2.mul (f64x2.sub (f64x2.promote_low_f32x4 (v128.load32_lane 1 (i32.add (local.get $pb) (local.get $nzo)) (v128.load32_zero (i32.add (local.get $pa) (local.get $nzo)))))
+        (f64x2.mul (f64x2.sub (f64x2.promote_low_f32x4 (v128.load32_lane 1 (i32.add (local.get $pb) (local.get $nzo))
+                                                         (v128.load32_zero (i32.add (local.get $pa) (local.get $nzo)))))
                               (v128.load offset=480 (i32.const 0)))
                    (v128.load offset=528 (i32.const 0)))))
       (local.set $t1 (f64x2.pmin (local.get $t1)
-        (f64x2.mul (f64x2.mul (f64x2.sub (f64x2.promote_low_f32x4 (v128.load32_lane 1 (i32.add (local.get $pb) (local.get $fzo)) (v128.load32_zero (i32.add (local.get $pa) (local.get $fzo)))))
+        (f64x2.mul (f64x2.mul (f64x2.sub (f64x2.promote_low_f32x4 (v128.load32_lane 1 (i32.add (local.get $pb) (local.get $fzo))
+                                                                    (v128.load32_zero (i32.add (local.get $pa) (local.get $fzo)))))
                                             (v128.load offset=480 (i32.const 0)))
                                  (v128.load offset=528 (i32.const 0))) (v128.load offset=416 (i32.const 0)))  (; far pad ;)))
       ;; t0 <= t1: a hit at t0 clamped to tMax (`t0 < tMax ? t0 : tMax` is pmin(tMax, t0)), else Infinity
@@ -624,7 +643,8 @@
       (select (i64x2.extract_lane 1 (local.get $hit)) (i64.const 0) (i32.and (local.get $n) (i32.const 1)))
       (i64.add (i64x2.extract_lane 0 (local.get $hits)) (i64x2.extract_lane 1 (local.get $hits))))))
 
-  ;; keep in sync with batch.cullBoxes (the p-vertex test of frustum.intersectsAABB: empty boxes
+  ;; keep in sync with src/kernels/batch.ts:cullBoxes (checked bit for bit by test/kernels/simd.test.ts
+  ;; "simd.cullBoxes equals batch.cullBoxes bit for bit"; the p-vertex test of frustum.intersectsAABB: empty boxes
   ;; culled; per plane the corner chosen by the sign of each normal component, once per call, and
   ;; the padded test `s < 0 && s + CULL_PAD·(|a| + |b| + |c| + |d|) < −CULL_PAD_FLOOR`).
   ;; pa: boxes (float32), oa: the mask (bytes, 1 kept, 0 culled). Returns the number kept.
@@ -634,7 +654,14 @@
   ;; After three planes a pair whose boxes are both culled skips the other three (the JS kernel
   ;; stops at the first plane that culls: the same answer).
   (func (export "cullBoxes") (param $pa i32) (param $oa i32) (param $n i32) (result i32)
-    (local $p0x v128) (local $p0y v128) (local $p0z v128) (local $p0d v128) (local $p0xMax v128) (local $p0yMax v128) (local $p0zMax v128) (local $p1x v128) (local $p1y v128) (local $p1z v128) (local $p1d v128) (local $p1xMax v128) (local $p1yMax v128) (local $p1zMax v128) (local $p2x v128) (local $p2y v128) (local $p2z v128) (local $p2d v128) (local $p2xMax v128) (local $p2yMax v128) (local $p2zMax v128) (local $p3x v128) (local $p3y v128) (local $p3z v128) (local $p3d v128) (local $p3xMax v128) (local $p3yMax v128) (local $p3zMax v128) (local $p4x v128) (local $p4y v128) (local $p4z v128) (local $p4d v128) (local $p4xMax v128) (local $p4yMax v128) (local $p4zMax v128) (local $p5x v128) (local $p5y v128) (local $p5z v128) (local $p5d v128) (local $p5xMax v128) (local $p5yMax v128) (local $p5zMax v128) (local $pad v128) (local $negFloor v128)
+    (local $p0x v128) (local $p0y v128) (local $p0z v128) (local $p0d v128) (local $p0xMax v128) (local $p0yMax v128)
+    (local $p0zMax v128) (local $p1x v128) (local $p1y v128) (local $p1z v128) (local $p1d v128) (local $p1xMax v128)
+    (local $p1yMax v128) (local $p1zMax v128) (local $p2x v128) (local $p2y v128) (local $p2z v128) (local $p2d v128)
+    (local $p2xMax v128) (local $p2yMax v128) (local $p2zMax v128) (local $p3x v128) (local $p3y v128) (local $p3z v128)
+    (local $p3d v128) (local $p3xMax v128) (local $p3yMax v128) (local $p3zMax v128) (local $p4x v128) (local $p4y v128)
+    (local $p4z v128) (local $p4d v128) (local $p4xMax v128) (local $p4yMax v128) (local $p4zMax v128) (local $p5x v128)
+    (local $p5y v128) (local $p5z v128) (local $p5d v128) (local $p5xMax v128) (local $p5yMax v128) (local $p5zMax v128)
+    (local $pad v128) (local $negFloor v128)
     (local $pb i32) (local $ob i32) (local $two i32) (local $k i32)
     (local $x0 v128) (local $y0 v128) (local $z0 v128) (local $x1 v128) (local $y1 v128) (local $z1 v128)
     (local $a v128) (local $b v128) (local $c v128) (local $d v128) (local $s v128)
