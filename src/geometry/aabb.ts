@@ -14,13 +14,17 @@ import { Vec3 } from '../core/vec3.js';
 
 /** A box given by its minimum and maximum corners. */
 export interface AABBLike {
+  /** The minimum corner `(x, y, z)` (`+Infinity` on every axis for the empty box). */
   min: ReadonlyNumArray;
+  /** The maximum corner `(x, y, z)` (`−Infinity` on every axis for the empty box). */
   max: ReadonlyNumArray;
 }
 
 /** A writable box (the `out` of the functions here). */
 export interface MutableAABBLike {
+  /** The minimum corner, written in place. */
   min: NumArray;
+  /** The maximum corner, written in place. */
   max: NumArray;
 }
 
@@ -465,7 +469,12 @@ export class AABB extends /*@__PURE__*/ inspectable<AABB>(inspectAABB) {
   }
 
   /** `{ min: [x, y, z], max: [x, y, z] }`, with ±Infinity and −0 as strings (JSON cannot carry them). */
-  toJSON(): { min: JSONNumber[]; max: JSONNumber[] } {
+  toJSON(): {
+    /** The minimum corner `[x, y, z]`. */
+    min: JSONNumber[];
+    /** The maximum corner `[x, y, z]`. */
+    max: JSONNumber[];
+  } {
     return { min: toJSONNumbers(this.data, 3), max: toJSONNumbers(this.data.subarray(3, 6), 3) };
   }
 
