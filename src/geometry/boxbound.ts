@@ -47,9 +47,10 @@ export function storeAxis(lo: NumArray, li: number, hi: NumArray, hj: number, n:
  * tests that check them bit for bit: docs/box-bounds.md). Its error bound is AFFINE_SUM_ERROR above.
  */
 /**
- * The box argument of {@link boundUnbounded}, {@link boundCorners} and {@link boundAffineTight}, written by the caller just before
- * the call: `[x0, y0, z0, x1, y1, z1]`, the minimum corner at offset {@link BOX_MIN}, the maximum at
- * {@link BOX_MAX} (a scratch record, read before anything is written, so the destination may be the box).
+ * The box argument of {@link boundUnbounded}, {@link boundCorners} and {@link boundAffineTight}, written
+ * by the caller just before the call: `[x0, y0, z0, x1, y1, z1]`, the minimum corner at offset
+ * {@link BOX_MIN}, the maximum at {@link BOX_MAX}. A scratch record (the box as six positional numbers
+ * made 9 to 13 parameters), read whole before anything is written, so the destination may be the box.
  */
 export const BOX_IN = /*@__PURE__*/ new Float64Array(6);
 /** Offset of the minimum corner in {@link BOX_IN}. */
