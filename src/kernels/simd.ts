@@ -21,11 +21,12 @@
  */
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import { checkCount } from '../core/scalar.js';
+import { available } from './count.js';
 import type { RayLike } from '../geometry/ray.js';
 import { RAY_FAR_PAD } from '../geometry/aabb.js';
 import { CULL_PAD, CULL_PAD_FLOOR } from '../geometry/frustum.js';
 import type { FrustumLike } from '../geometry/frustum.js';
-import { AFFINE_SUM_ERROR, F32_STEP, FLOAT32_TINY, boundAffineTight, boundUnbounded } from '../geometry/boxbound.js';
+import { AFFINE_SUM_ERROR, BOX_IN, F32_STEP, FLOAT32_TINY, boundAffineTight, boundUnbounded } from '../geometry/boxbound.js';
 import * as batch from './batch.js';
 import { SIMD_MODULE_BASE64 } from './simd-module.js';
 import { simdSwitch } from './simd-switch.js';
@@ -36,6 +37,7 @@ const PROBE = [
   0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 253, 12, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 253, 246, 1, 11,
 ];
 
+/** True when this engine validates a module using f64x2 (WebAssembly SIMD); false, never a throw, otherwise. */
 function probe(): boolean {
   try {
     return typeof WebAssembly === 'object' && WebAssembly.validate(new Uint8Array(PROBE));
@@ -78,6 +80,7 @@ interface Instance {
 const instances = new WeakMap<ArrayBufferLike, Instance>();
 let compiled: WebAssembly.Module | undefined;
 
+/** The module of simd-module.ts, compiled synchronously once and cached. */
 function compile(): WebAssembly.Module {
   if (compiled === undefined) {
     const text = atob(SIMD_MODULE_BASE64);
@@ -88,6 +91,10 @@ function compile(): WebAssembly.Module {
   return compiled;
 }
 
+/**
+ * A new instance on a fixed memory of at least `bytes` bytes (whole pages, never grown), its cold-path
+ * imports bound and its rounding constants written; registered in `instances` by its buffer.
+ */
 function instantiate(bytes: number): WebAssembly.Memory {
   const pages = Math.max(1, Math.ceil(bytes / PAGE));
   const memory = new WebAssembly.Memory({ initial: pages, maximum: pages });
@@ -96,12 +103,14 @@ function instantiate(bytes: number): WebAssembly.Memory {
   // the JS cold path of transformBoxes for one box with an infinite or NaN side, as in batch
   const unbounded = (from: number, to: number): void => {
     const i = from >> 2, o = to >> 2;
-    boundUnbounded(heap, o, heap, o + 3, heap[i], heap[i + 1], heap[i + 2], heap[i + 3], heap[i + 4], heap[i + 5], state.m as ReadonlyNumArray, true, true);
+    for (let k = 0; k < 6; k++) BOX_IN[k] = heap[i + k];
+    boundUnbounded(heap, o, heap, o + 3, state.m as ReadonlyNumArray, true, true);
   };
   // the JS cold path of transformBoxes for one box with a bound the fast rounding leaves undecided, as in batch
   const tight = (from: number, to: number): void => {
     const i = from >> 2, o = to >> 2;
-    boundAffineTight(heap, o, heap, o + 3, heap, i, heap, i + 3, state.m as ReadonlyNumArray);
+    for (let k = 0; k < 6; k++) BOX_IN[k] = heap[i + k];
+    boundAffineTight(heap, o, heap, o + 3, state.m as ReadonlyNumArray);
   };
   state.k = new WebAssembly.Instance(compile(), { env: { memory, unbounded, tight } }).exports as unknown as Exports;
   // transformBoxes's rounding reads boxbound.ts's constants from here (the rule stays there)
@@ -126,9 +135,12 @@ export interface SimdArena {
    * the padding counts against the capacity. Throws `RangeError` when the arena cannot hold it.
    */
   alloc(length: number): Float32Array;
-  /** A zeroed `Float64Array` of `length` elements (2 float32 elements of capacity each), e.g. hit distances. */
+  /** A zeroed `Float64Array` of `length` elements (2 float32 elements of capacity each), e.g. hit distances; `RangeError` as {@link alloc}. */
   allocF64(length: number): Float64Array;
-  /** A zeroed `Uint8Array` of `length` bytes (a quarter float32 element of capacity each, rounded up to 16 bytes), e.g. a culling mask. */
+  /**
+   * A zeroed `Uint8Array` of `length` bytes (a quarter float32 element of capacity each, rounded up to
+   * 16 bytes), e.g. a culling mask; `RangeError` as {@link alloc}.
+   */
   allocU8(length: number): Uint8Array;
 }
 
@@ -142,6 +154,7 @@ class Arena implements SimdArena {
     this.memory = supported && simdSwitch.enabled ? instantiate(SCRATCH + 4 * capacity) : undefined;
   }
 
+  /** Reserves `length` elements of `size` bytes, 16-byte aligned: their byte offset; `RangeError` when bad or too many. */
   private take(where: string, length: number, size: number): number {
     if (typeof length !== 'number' || !Number.isInteger(length) || length < 0) {
       throw new RangeError(`${where}: length must be a non-negative integer, got ${String(length)}`);
@@ -200,12 +213,16 @@ function placed(out: ArrayBufferView, outBytes: number, input: ArrayBufferView, 
   return s;
 }
 
+/** Writes `m[0..15]` as doubles to the instance's scratch, where the kernels read the matrix. */
 function loadMatrix(s: Instance, m: ReadonlyNumArray): void {
   const f = s.scratch;
   for (let k = 0; k < 16; k++) f[k] = m[k];
 }
 
-/** As `batch.transformPoints` (the divide by `w`, the `w = 0` rule); SIMD for affine and projective `m`. Returns `out`. */
+/**
+ * As `batch.transformPoints`, bit for bit (the divide by `w`, the `w = 0` rule); SIMD for affine and
+ * projective `m` when `points` and `out` are `Float32Array`s of one arena. Returns `out`.
+ */
 export function transformPoints<T extends NumArray>(out: T, points: ReadonlyNumArray, m: ReadonlyNumArray, count?: number): T {
   const n = checkCount('simd.transformPoints', count, available(points.length, out.length, 3));
   const s = out instanceof Float32Array && points instanceof Float32Array ? placed(out, 12 * n, points, 12 * n, n) : undefined;
@@ -215,7 +232,7 @@ export function transformPoints<T extends NumArray>(out: T, points: ReadonlyNumA
   return out;
 }
 
-/** As `batch.transformVectors` (`m`'s upper 3×3). Returns `out`. */
+/** As `batch.transformVectors`, bit for bit (`m`'s upper 3×3); SIMD when both arrays are of one arena. Returns `out`. */
 export function transformVectors<T extends NumArray>(out: T, vectors: ReadonlyNumArray, m: ReadonlyNumArray, count?: number): T {
   const n = checkCount('simd.transformVectors', count, available(vectors.length, out.length, 3));
   const s = out instanceof Float32Array && vectors instanceof Float32Array ? placed(out, 12 * n, vectors, 12 * n, n) : undefined;
@@ -225,7 +242,10 @@ export function transformVectors<T extends NumArray>(out: T, vectors: ReadonlyNu
   return out;
 }
 
-/** As `batch.transformNormals` (inverse transpose by cofactors, normalized). Returns `out`. */
+/**
+ * As `batch.transformNormals`, bit for bit (inverse transpose by cofactors, normalized); SIMD when both
+ * arrays are of one arena. Returns `out`.
+ */
 export function transformNormals<T extends NumArray>(out: T, normals: ReadonlyNumArray, m: ReadonlyNumArray, count?: number): T {
   const n = checkCount('simd.transformNormals', count, available(normals.length, out.length, 3));
   const s = out instanceof Float32Array && normals instanceof Float32Array ? placed(out, 12 * n, normals, 12 * n, n) : undefined;
@@ -236,7 +256,7 @@ export function transformNormals<T extends NumArray>(out: T, normals: ReadonlyNu
 }
 
 /**
- * As `batch.transformBoxes`, bit for bit: the tightest float32 box of each image (boxbound.ts).
+ * As `batch.transformBoxes`, bit for bit: the tightest float32 box of each image (docs/box-bounds.md).
  * SIMD for an affine `m`; a box with an infinite or NaN side, or with a bound the fast rounding
  * leaves undecided, takes the JS cold path for that box; a projective `m` runs the whole call in
  * JS. Returns `out`.
@@ -253,9 +273,10 @@ export function transformBoxes<T extends NumArray>(out: T, boxes: ReadonlyNumArr
 }
 
 /**
- * As `batch.intersectRayBoxes`: `outT[i]` the entry distance into box `i` in `[0, ray.tMax]` or
- * `Infinity` (the far pad on `tMax` too, the distance clamped to `tMax`); returns the number of hits. SIMD when `boxes` is an arena `Float32Array` and `outT`
- * a `Float64Array` of the same arena.
+ * As `batch.intersectRayBoxes`, bit for bit: `outT[i]` the entry distance into box `i` in
+ * `[0, ray.tMax]` or `Infinity` (the far pad on `tMax` too, the distance clamped to `tMax`); returns the
+ * number of hits. SIMD when `boxes` is an arena `Float32Array` and `outT` a `Float64Array` of the same
+ * arena.
  */
 export function intersectRayBoxes(outT: NumArray, ray: RayLike, boxes: ReadonlyNumArray, count?: number): number {
   const n = checkCount('simd.intersectRayBoxes', count, available(boxes.length, 6 * outT.length, 6));
@@ -270,12 +291,13 @@ export function intersectRayBoxes(outT: NumArray, ray: RayLike, boxes: ReadonlyN
 }
 
 /**
- * As `batch.cullBoxes` (the padded p-vertex test of `frustum.intersectsAABB`): `outMask[i] = 1`
+ * As `batch.cullBoxes`, bit for bit (the padded p-vertex test of `frustum.intersectsAABB`): `outMask[i] = 1`
  * when box `i` may meet the frustum, `0` when it is provably outside; returns how many are kept.
  * SIMD when `boxes` is an arena `Float32Array` and `outMask` a `Uint8Array` of the same arena.
  */
 export function cullBoxes(outMask: Uint8Array, frustum: FrustumLike, boxes: ReadonlyNumArray, count?: number): number {
-  // the limit of batch.cullBoxes (keep in sync; simd.test.ts compares the RangeErrors)
+  // the limit of batch.cullBoxes: keep in sync with src/kernels/batch.ts:cullBoxes; test/kernels/simd.test.ts
+  // "counts as batch.cullBoxes: the least of whole boxes and mask bytes …" compares them
   const whole = (boxes.length / 6) | 0;
   const n = checkCount('simd.cullBoxes', count, whole < outMask.length ? whole : outMask.length);
   const s = outMask instanceof Uint8Array && boxes instanceof Float32Array ? placed(outMask, n, boxes, 24 * n, n) : undefined;
@@ -285,17 +307,4 @@ export function cullBoxes(outMask: Uint8Array, frustum: FrustumLike, boxes: Read
   f[24] = CULL_PAD;
   f[25] = CULL_PAD_FLOOR;
   return s.k.cullBoxes((boxes as Float32Array).byteOffset, outMask.byteOffset, n);
-}
-
-// ---------------------------------------------------------------------------------------------
-// Count rule helper
-
-/**
- * Whole elements of `stride` numbers both arrays hold: the `available` of `scalar.checkCount`.
- * Keep in sync with batch.ts's `available` (not exported there); test/kernels/simd.test.ts checks
- * that every kernel's `RangeError` names the same limit as batch's.
- */
-function available(inLength: number, outLength: number, stride: number): number {
-  const a = Math.floor(inLength / stride), b = Math.floor(outLength / stride);
-  return a < b ? a : b;
 }
