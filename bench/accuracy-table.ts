@@ -9,13 +9,9 @@
 import { readdirSync, readFileSync, writeFileSync, mkdirSync } from 'node:fs';
 import { join } from 'node:path';
 import type { AccuracyRecord } from '../test/oracle/report.js';
+import { RECORD, formatNumber } from './format.js';
 
-function num(x: number | undefined): string {
-  if (x === undefined) return '';
-  if (!Number.isFinite(x)) return String(x);
-  if (x === 0) return '0';
-  return x >= 0.01 && x < 1000 ? x.toPrecision(3).replace(/\.?0+$/, '') : x.toExponential(2);
-}
+const num = (x: number | undefined): string => (x === undefined ? '' : formatNumber(x, RECORD));
 
 function cellText(s: string): string {
   return s.replace(/\|/g, '\\|').replace(/\n/g, ' ');

@@ -3,6 +3,7 @@
  * and ratios taken run by run (only ratios measured in one process mean anything on a shared machine).
  */
 import { measure } from 'mitata';
+import { formatTime } from './format.js';
 
 /** The libraries compared. 'bench' marks a variant written in bench/ (e.g. Frisvad's basis). */
 export type Lib = 'raymath' | 'gl-matrix' | 'three' | 'wgpu-matrix' | 'chapter' | 'bench';
@@ -83,9 +84,9 @@ export function median(xs: readonly number[]): number {
   return n % 2 ? s[(n - 1) / 2] : (s[n / 2 - 1] + s[n / 2]) / 2;
 }
 
-/** A time in ns with its unit: `3.62 ns`, `26.04 µs`, `3.79 ms`. */
+/** A time in ns with its unit: `3.62 ns`, `26.04 µs`, `3.79 ms` (bench/format.ts). */
 export function fmtNs(ns: number): string {
-  return ns >= 1e6 ? `${(ns / 1e6).toFixed(2)} ms` : ns >= 1e3 ? `${(ns / 1e3).toFixed(2)} µs` : `${ns.toFixed(2)} ns`;
+  return formatTime(ns, 'fixed');
 }
 
 export function caseKey(c: { op: string; lib: Lib; method?: string }): string {

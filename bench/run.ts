@@ -8,7 +8,8 @@
  * published figures stay those of a full run), --speed-only, --accuracy-only, --runs N (timing
  * runs, ≥ 3), --family NAME[,NAME…] (those families only, e.g. aabb), --no-write (print only). A partial run
  * (--speed-only, --accuracy-only, --family) also writes to dist/bench-quick/. --charts-only measures
- * nothing: it draws the charts of docs/bench/results.json into dist/bench-charts/ (--out DIR to choose).
+ * nothing: it draws the charts of docs/bench/results.json into dist/bench-charts/ (--out DIR to choose;
+ * `npm run charts` redraws docs/bench/ itself). Flags are parsed by util.parseArgs: an unknown one is an error.
  *
  * Each family's speed cases are timed in a fresh Node process of their own (this script with
  * --family NAME --speed-json FILE), so the argument types one family feeds a shared function (e.g.
@@ -27,42 +28,54 @@ import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { spawnSync } from 'node:child_process';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
+import { parseArgs } from 'node:util';
 import { replacer, reviver, writeCharts, writeOutputs, type Results } from './report.js';
 
-function argValue(name: string): string | undefined {
-  const i = process.argv.indexOf(name);
-  return i >= 0 ? process.argv[i + 1] : undefined;
-}
+const { values: args } = parseArgs({
+  options: {
+    quick: { type: 'boolean', default: false },
+    'speed-only': { type: 'boolean', default: false },
+    'accuracy-only': { type: 'boolean', default: false },
+    'no-write': { type: 'boolean', default: false },
+    'one-process': { type: 'boolean', default: false },
+    'charts-only': { type: 'boolean', default: false },
+    family: { type: 'string' },
+    runs: { type: 'string' },
+    out: { type: 'string' },
+    'speed-json': { type: 'string' },
+  },
+  strict: true,
+});
 
-const quick = process.argv.includes('--quick');
-const speedOnly = process.argv.includes('--speed-only');
-const accuracyOnly = process.argv.includes('--accuracy-only');
-const write = !process.argv.includes('--no-write');
-const only = argValue('--family')?.split(',');
-const runs = Math.max(3, Number(argValue('--runs') ?? (quick ? 3 : 5)));
+const quick = args.quick;
+const speedOnly = args['speed-only'];
+const accuracyOnly = args['accuracy-only'];
+const write = !args['no-write'];
+const only = args.family?.split(',');
+const runs = Math.max(3, Number(args.runs ?? (quick ? 3 : 5)));
 const minCpuMs = quick ? 10 : 200;
 const accuracyN = quick ? 1000 : 20000;
 
-const speedJson = argValue('--speed-json');
-const oneProcess = process.argv.includes('--one-process') || speedJson !== undefined;
+const speedJson = args['speed-json'];
+const oneProcess = args['one-process'] || speedJson !== undefined;
 
 const log = (line: string): void => console.log(line);
 
 /** Times one family in a child process (see the header) and returns what it measured. */
 function timeFamilyInChild(name: string, dir: string): { speed: CaseResult[]; extra: unknown } {
   const file = join(dir, `${name}.json`);
-  const args = [...process.execArgv, process.argv[1], '--family', name, '--speed-only', '--no-write', '--runs', String(runs), '--speed-json', file];
-  if (quick) args.push('--quick');
-  const r = spawnSync(process.execPath, args, { stdio: 'inherit' });
+  const argv = [...process.execArgv, process.argv[1], '--family', name, '--speed-only', '--no-write', '--runs', String(runs), '--speed-json', file];
+  if (quick) argv.push('--quick');
+  const r = spawnSync(process.execPath, argv, { stdio: 'inherit' });
   if (r.status !== 0) throw new Error(`bench: the ${name} family's timing process exited with ${r.status ?? r.signal}`);
   return JSON.parse(readFileSync(file, 'utf8'), reviver);
 }
 
 async function main(): Promise<void> {
   const t0 = Date.now();
-  if (process.argv.includes('--charts-only')) {
+  if (args['charts-only']) {
     const results = JSON.parse(readFileSync('docs/bench/results.json', 'utf8'), reviver) as Results;
-    const files = writeCharts(results, argValue('--out') ?? 'dist/bench-charts');
+    const files = await writeCharts(results, args.out ?? 'dist/bench-charts');
     log(`charts of docs/bench/results.json: ${files.join(', ')}`);
     return;
   }

@@ -4,15 +4,11 @@
  * singular and ill-conditioned matrices, antipodal and identical quaternions, grazing rays, gimbal
  * lock, mirrors) with the worst error there, its 99.9th percentile, and NaN/Infinity counts.
  */
-import type { Results } from './report.js';
+import type { Results } from './results.js';
 import type { Accuracy } from './stats.js';
+import { CELL, formatNumber } from './format.js';
 
-function num(x: number): string {
-  if (!Number.isFinite(x)) return x > 0 ? '∞' : String(x);
-  if (x === 0) return '0';
-  if (x >= 0.01 && x < 1000) return x.toPrecision(3).replace(/\.?0+$/, '');
-  return x.toExponential(1);
-}
+const num = (x: number): string => formatNumber(x, CELL);
 
 /** One table cell: "max (p99.9)" for errors, "rate (k/n)" for predicates, with NaN counts. */
 export function cell(a: Accuracy): string {

@@ -13,8 +13,9 @@
 import { existsSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { README, formatNumber, formatTime } from '../bench/format.js';
 import { ratioOf, type CaseResult } from '../bench/harness.js';
-import type { Results } from '../bench/report.js';
+import type { Results } from '../bench/results.js';
 import type { Accuracy } from '../bench/stats.js';
 import { root } from './modules.js';
 import { readSizes, SIZES_FILE, type SizeFile } from './sizes.js';
@@ -33,17 +34,14 @@ export function readSources(): Sources {
   return { results: JSON.parse(readFileSync(join(root, RESULTS_FILE), 'utf8')) as Results, sizes: readSizes() };
 }
 
-/** Three significant digits, in ns, µs or ms. */
+/** Three significant digits, in ns, µs or ms (bench/format.ts). */
 export function fmtTime(ns: number): string {
-  const [v, unit] = ns >= 1e6 ? [ns / 1e6, 'ms'] : ns >= 1e3 ? [ns / 1e3, 'µs'] : [ns, 'ns'];
-  return `${v >= 100 ? v.toFixed(0) : v.toPrecision(3)} ${unit}`;
+  return formatTime(ns, 'short');
 }
 
 /** An error or a rate: 0, three significant digits from 0.001 up, else 2 digits in exponent form. */
 export function fmtValue(x: number): string {
-  if (x === 0) return '0';
-  if (Math.abs(x) < 1e-3) return x.toExponential(1);
-  return String(Number(x.toPrecision(3)));
+  return formatNumber(x, README);
 }
 
 const fmtBytes = (n: number): string => `${n.toLocaleString('en-US')} B`;

@@ -13,6 +13,7 @@ import * as chapter from '../../src/chapter/chapter.js';
 import * as quat from '../../src/core/quat.js';
 import * as rays from '../../src/geometry/ray.js';
 import * as vec3 from '../../src/core/vec3.js';
+import { TOUR, formatNumber } from '../../bench/format.js';
 
 export type Verdict = 'agrees' | 'agrees (within float32 rounding)' | 'chapter is wrong' | 'no stated output';
 
@@ -959,14 +960,7 @@ export function evaluate(e: Example): Evaluation {
 // ---------------------------------------------------------------------------------------------
 // Printing.
 
-function fmtNumber(x: number): string {
-  if (Number.isNaN(x)) return 'NaN';
-  if (!Number.isFinite(x)) return x > 0 ? 'Infinity' : '-Infinity';
-  if (x === 0) return '0';
-  if (Number.isInteger(x)) return String(x);
-  if (Math.abs(x) < 1e-4) return x.toExponential(2);
-  return String(Number(x.toPrecision(6)));
-}
+const fmtNumber = (x: number): string => formatNumber(x, TOUR);
 
 /** A value as readable text: numbers to 6 significant digits, tiny ones in exponent form. */
 export function fmt(v: Value | undefined): string {

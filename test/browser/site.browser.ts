@@ -6,7 +6,7 @@
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { execFileSync } from 'node:child_process';
-import { existsSync, readFileSync, statSync } from 'node:fs';
+import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { createServer, type Server } from 'node:http';
 import type { AddressInfo } from 'node:net';
 import { dirname, extname, join, normalize, sep } from 'node:path';
@@ -179,7 +179,7 @@ describe('docs site in Chromium', () => {
     await page.close();
   });
 
-  it('the interactive chart draws every family and gives exact figures on hover', async () => {
+  it('the interactive charts draw every figure, in family order under a contents list, with exact figures on hover', async () => {
     const page = await browser.newPage();
     const problems: string[] = [];
     page.on('console', (m) => {
@@ -187,19 +187,44 @@ describe('docs site in Chromium', () => {
     });
     page.on('pageerror', (e) => problems.push(e.message));
     await page.goto(`${origin}/bench/index.html`);
-    if (!existsSync(join(site, 'bench', 'charts.vg.json'))) {
+    if (!existsSync(join(root, 'docs', 'bench', 'results.json'))) {
       expect(await page.textContent('body')).toContain('npm run bench');
       await page.close();
       return;
     }
     await page.waitForSelector('body[data-ready="true"]', { timeout: 30_000 });
-    const marks = page.locator('#chart svg path.mark-symbol, #chart svg .mark-symbol path');
-    expect(await marks.count()).toBeGreaterThan(10);
-    await marks.first().hover();
-    await page.waitForFunction(() => (document.querySelector('#chart') as HTMLElement).title.includes('time per call'), undefined, { timeout: 5_000 });
-    const title = await page.locator('#chart').getAttribute('title');
+    const charts = page.locator('.chart');
+    const n = await charts.count();
+    expect(n).toBe(readdirSync(join(root, 'docs', 'bench')).filter((f) => f.endsWith('.svg')).length);
+    expect(await page.locator('nav[aria-label="contents"] li').count()).toBe(n);
+    expect(await charts.first().getAttribute('data-name')).toBe('overview');
+    // every chart drew its markers
+    for (let i = 0; i < n; i++) expect(await charts.nth(i).locator('svg .mark-symbol path, svg .mark-line path').count(), `chart ${i}`).toBeGreaterThan(0);
+    // a chart's title starts at the page text's left edge
+    const text = await page.locator('h1').boundingBox();
+    const chart = await charts.nth(1).locator('svg .role-title-text text').first().boundingBox();
+    expect(Math.abs(chart!.x - text!.x)).toBeLessThanOrEqual(2);
+    const family = charts.nth(1);
+    await family.locator('svg .mark-symbol path').first().hover();
+    await page.waitForFunction((el) => (el as HTMLElement).title.includes('time per call'), await family.elementHandle(), { timeout: 5_000 });
+    const title = await family.getAttribute('title');
     expect(title).toMatch(/time per call: [\d.]+ (ns|µs|ms)/);
-    expect(title).toMatch(/worst error: /);
+    expect(title).toMatch(/worst error( \([^)]*\))?: /);
+    expect(problems).toEqual([]);
+    await page.close();
+  });
+
+  it('the benchmark page draws its charts opened from disk (file://), with no request refused', async () => {
+    if (!existsSync(join(root, 'docs', 'bench', 'results.json'))) return;
+    const page = await browser.newPage();
+    const problems: string[] = [];
+    page.on('console', (m) => {
+      if (m.type() === 'error') problems.push(m.text());
+    });
+    page.on('pageerror', (e) => problems.push(e.message));
+    await page.goto(`file://${join(site, 'bench', 'index.html')}`);
+    await page.waitForSelector('body[data-ready="true"]', { timeout: 30_000 });
+    expect(await page.locator('.chart svg .mark-symbol path').count()).toBeGreaterThan(10);
     expect(problems).toEqual([]);
     await page.close();
   });
