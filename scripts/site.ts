@@ -152,8 +152,18 @@ function siteLinks(): void {
   }
 }
 
+/**
+ * The front page shows README's title once: TypeDoc puts the project's name above README, whose own
+ * first heading is the same name, so TypeDoc's copy goes.
+ */
+function oneTitle(html: string): string {
+  return html.replace(/<div class="tsd-page-title">\s*<h1>([^<]*)<\/h1><\/div>\s*(<div class="tsd-panel tsd-typography"><h1[^>]*>)\1</, '$2$1<');
+}
+
 async function main(): Promise<void> {
   typedoc();
+  const index = join(out, 'index.html');
+  writeFileSync(index, oneTitle(readFileSync(index, 'utf8')));
   await demo();
   await charts();
   siteLinks();

@@ -1,13 +1,10 @@
 /**
  * Builds the demo page (bundles main.ts with esbuild next to index.html) and serves docs/ on the
- * loopback interface with Node's own http server. Used by `npm run demo` (cli.ts) and the browser test.
+ * loopback interface with esbuild's server. Used by `npm run demo` (cli.ts) and the browser test.
  */
-import { build } from 'esbuild';
+import { build, context, type BuildOptions } from 'esbuild';
 import { existsSync } from 'node:fs';
-import { readFile, stat } from 'node:fs/promises';
-import { createServer } from 'node:http';
-import type { AddressInfo } from 'node:net';
-import { extname, join, normalize, resolve, sep } from 'node:path';
+import { join, resolve } from 'node:path';
 
 /** The package root: the nearest directory at or above `from` holding docs/demo/index.html. */
 export function findRoot(from: string = process.cwd()): string {
@@ -23,35 +20,27 @@ export function findRoot(from: string = process.cwd()): string {
 /** Where the chart produced by the benchmarks lives, relative to docs/. */
 export const CHART = 'bench/overview.svg';
 
-/** Bundles docs/demo/main.ts into docs/demo/demo.js (+ source map). Returns the files written. */
-export async function buildDemo(root: string = findRoot()): Promise<string[]> {
-  const outfile = join(root, 'docs', 'demo', 'demo.js');
-  const chart = existsSync(join(root, 'docs', CHART));
-  await build({
+/** esbuild's options for the demo bundle: docs/demo/main.ts → docs/demo/demo.js (+ source map). */
+function demoOptions(root: string): BuildOptions {
+  return {
     entryPoints: [join(root, 'docs', 'demo', 'main.ts')],
-    outfile,
+    outfile: join(root, 'docs', 'demo', 'demo.js'),
     bundle: true,
     format: 'iife',
     target: 'es2020',
     minify: true,
     sourcemap: true,
-    define: { CHART_AVAILABLE: chart ? 'true' : 'false' },
+    define: { CHART_AVAILABLE: existsSync(join(root, 'docs', CHART)) ? 'true' : 'false' },
     logLevel: 'warning',
-  });
-  return [outfile, `${outfile}.map`];
+  };
 }
 
-const TYPES: Record<string, string> = {
-  '.html': 'text/html; charset=utf-8',
-  '.js': 'text/javascript; charset=utf-8',
-  '.map': 'application/json; charset=utf-8',
-  '.json': 'application/json; charset=utf-8',
-  '.svg': 'image/svg+xml',
-  '.png': 'image/png',
-  '.css': 'text/css; charset=utf-8',
-  '.md': 'text/markdown; charset=utf-8',
-  '.ts': 'text/plain; charset=utf-8',
-};
+/** Bundles docs/demo/main.ts into docs/demo/demo.js (+ source map). Returns the files written. */
+export async function buildDemo(root: string = findRoot()): Promise<string[]> {
+  const options = demoOptions(root);
+  await build(options);
+  return [options.outfile!, `${options.outfile}.map`];
+}
 
 /** A running server for docs/: its base URL, the demo's URL, and how to stop it. */
 export interface DocsServer {
@@ -61,50 +50,17 @@ export interface DocsServer {
 }
 
 /**
- * Serves `root`/docs on 127.0.0.1:`port` (0 picks a free port). `/` redirects to the demo.
- * Only files inside docs/ are served; anything else is a 404.
+ * Serves `root`/docs on 127.0.0.1:`port` with esbuild's server (0: a free port), the demo bundle
+ * rebuilt on each request. Only files inside docs/ are served; anything else is a 404.
  */
 export async function serveDocs(port = 0, root: string = findRoot()): Promise<DocsServer> {
-  const docs = join(root, 'docs');
-  const server = createServer((req, res) => {
-    void (async () => {
-      const url = new URL(req.url ?? '/', 'http://127.0.0.1');
-      let path = decodeURIComponent(url.pathname);
-      if (path === '/' || path === '/demo') {
-        res.writeHead(302, { location: '/demo/' });
-        res.end();
-        return;
-      }
-      if (path.endsWith('/')) path += 'index.html';
-      const file = normalize(join(docs, path));
-      if (!file.startsWith(docs + sep)) {
-        res.writeHead(404).end('not found');
-        return;
-      }
-      try {
-        const s = await stat(file);
-        if (!s.isFile()) throw new Error('not a file');
-        const body = await readFile(file);
-        res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', 'cache-control': 'no-store' });
-        res.end(req.method === 'HEAD' ? undefined : body);
-      } catch {
-        res.writeHead(404, { 'content-type': 'text/plain' }).end('not found');
-      }
-    })();
-  });
-  await new Promise<void>((ok, fail) => {
-    server.once('error', fail);
-    server.listen(port, '127.0.0.1', () => ok());
-  });
-  const { port: actual } = server.address() as AddressInfo;
-  const origin = `http://127.0.0.1:${actual}`;
-  return {
-    origin,
-    demoUrl: `${origin}/demo/`,
-    close: () =>
-      new Promise<void>((ok) => {
-        server.close(() => ok());
-        server.closeAllConnections();
-      }),
-  };
+  const ctx = await context(demoOptions(root));
+  try {
+    const served = await ctx.serve({ host: '127.0.0.1', servedir: join(root, 'docs'), ...(port ? { port } : {}) });
+    const origin = `http://127.0.0.1:${served.port}`;
+    return { origin, demoUrl: `${origin}/demo/`, close: () => ctx.dispose() };
+  } catch (e) {
+    await ctx.dispose();
+    throw e;
+  }
 }
