@@ -9,6 +9,7 @@
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { parseArgs } from 'node:util';
 
 export interface ModuleEntry {
   name: string;
@@ -128,7 +129,7 @@ export function checkModules(): string[] {
 }
 
 if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
-  const write = process.argv.includes('--write');
+  const { write } = parseArgs({ options: { write: { type: 'boolean', default: false } } }).values;
   const stale = derived().filter((d) => d.want !== d.have);
   for (const d of stale) {
     if (write) writeFileSync(join(root, d.file), d.want);

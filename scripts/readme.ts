@@ -13,6 +13,7 @@
 import { existsSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { parseArgs } from 'node:util';
 import { README, formatNumber, formatTime } from '../bench/format.js';
 import { ratioOf, type CaseResult } from '../bench/harness.js';
 import type { Results } from '../bench/results.js';
@@ -208,7 +209,7 @@ export function checkReadme(): string[] {
 }
 
 if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
-  const write = process.argv.includes('--write');
+  const { write } = parseArgs({ options: { write: { type: 'boolean', default: false } } }).values;
   const all = derived();
   const used = new Set(all.flatMap((d) => d.blocks));
   for (const name of readTemplates().keys()) if (!used.has(name)) console.log(`template ${TEMPLATES}/${name}.md has no block in ${TARGETS.join(' or ')}`);

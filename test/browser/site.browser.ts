@@ -169,6 +169,13 @@ describe('docs site in Chromium', () => {
       ).toBe(true);
   });
 
+  it('the front page shows the title once', async () => {
+    const page = await browser.newPage();
+    await page.goto(`${origin}/index.html`);
+    expect(await page.locator('h1').allTextContents()).toEqual(['raymath']);
+    await page.close();
+  });
+
   it('the API reference shows contracts: @param and @returns of a documented function', async () => {
     const page = await browser.newPage();
     const fn = crawl.pages.find((p) => /functions\/.*cross\.html$/.test(p)) ?? crawl.pages.find((p) => p.startsWith('/functions/'))!;
