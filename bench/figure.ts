@@ -1,10 +1,9 @@
 /**
  * Self-describing line figures a family can add beside its accuracy rows (error against a
  * parameter, one line per method): stored as is in results.json under the family's name, and drawn
- * as an SVG line chart (Vega-Lite compiled in Node, as the speed-vs-accuracy chart is).
+ * as an SVG line chart from {@link lineChartSpec} (rendered by bench/chart.ts, as every chart is).
  */
-import * as vega from 'vega';
-import * as vl from 'vega-lite';
+import type * as vl from 'vega-lite';
 
 export interface Axis {
   title: string;
@@ -77,10 +76,4 @@ export function lineChartSpec(fig: Figure): vl.TopLevelSpec {
       legend: { labelFontSize: 12, titleFontSize: 12 },
     },
   } as vl.TopLevelSpec;
-}
-
-/** Renders a Vega-Lite spec to SVG text in Node (no browser, no canvas). */
-export async function renderSvg(spec: vl.TopLevelSpec): Promise<string> {
-  const view = new vega.View(vega.parse(vl.compile(spec).spec), { renderer: 'none' });
-  return view.toSVG();
 }

@@ -6,7 +6,8 @@
  */
 import { describe, expect, it } from 'vitest';
 import { NEAR, FAR, depthConventions, depthFigure, depthFamily, ordered, resolution, storedDepth } from '../../bench/depth.js';
-import { lineChartSpec, renderSvg } from '../../bench/figure.js';
+import { lineChartSpec } from '../../bench/figure.js';
+import { renderFigure } from '../../bench/chart.js';
 import { ndcDepth64 } from '../oracle/camera.js';
 
 const conv = depthConventions();
@@ -58,7 +59,7 @@ describe('depth precision', () => {
     expect(fig.x.title.length && fig.x.unit.length && fig.y.title.length).toBeTruthy();
     expect(fig.series.length).toBe(conv.length);
     for (const s of fig.series) for (const p of s.points) expect(Number.isFinite(p.x) && p.y > 0 && Number.isFinite(p.y)).toBe(true);
-    const svg = await renderSvg(lineChartSpec(fig));
+    const { svg } = await renderFigure(fig.id, lineChartSpec(fig));
     const sizes = [...svg.matchAll(/font-size="(\d+(?:\.\d+)?)px"/g)].map((m) => Number(m[1]));
     expect(sizes.length).toBeGreaterThan(10);
     expect(Math.min(...sizes)).toBeGreaterThanOrEqual(12);
