@@ -838,7 +838,7 @@ export function figureSpecs(
     }),
     ...Object.values(results.figures ?? {})
       .flat()
-      .map((fig) => ({ name: fig.id, spec: lineChartSpec(fig) })),
+      .map((fig) => ({ name: fig.id, spec: lineChartSpec(fig, interactive) })),
   ];
 }
 

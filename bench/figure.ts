@@ -33,8 +33,11 @@ function axisTitle(a: Axis): string {
   return a.unit ? `${a.title} (${a.unit})` : a.title;
 }
 
-/** A Vega-Lite line chart of the figure: one coloured line per series, text 12 px or larger. */
-export function lineChartSpec(fig: Figure): vl.TopLevelSpec {
+/**
+ * A Vega-Lite line chart of the figure: one coloured line per series, text 12 px or larger;
+ * `interactive` (the docs site) adds a tooltip of each point's figures.
+ */
+export function lineChartSpec(fig: Figure, interactive = false): vl.TopLevelSpec {
   const values = fig.series.flatMap((s) =>
     s.points
       .filter((p) => Number.isFinite(p.x) && Number.isFinite(p.y) && (fig.y.scale !== 'log' || p.y > 0))
@@ -46,7 +49,7 @@ export function lineChartSpec(fig: Figure): vl.TopLevelSpec {
     width: 680,
     height: 400,
     data: { values },
-    mark: { type: 'line', strokeWidth: 2.5 },
+    mark: { type: 'line', strokeWidth: 2.5, ...(interactive ? { point: { size: 30 }, tooltip: { content: 'data' } } : {}) },
     encoding: {
       x: { field: 'x', type: 'quantitative', scale: { type: fig.x.scale }, title: axisTitle(fig.x), axis: { format: '~e' } },
       y: { field: 'y', type: 'quantitative', scale: { type: fig.y.scale }, title: axisTitle(fig.y), axis: { format: '~e' } },

@@ -209,7 +209,7 @@ describe('docs site in Chromium', () => {
     for (let i = 0; i < n; i++) expect(await charts.nth(i).locator('svg .mark-symbol path, svg .mark-line path').count(), `chart ${i}`).toBeGreaterThan(0);
     // a chart's title starts at the page text's left edge
     const text = await page.locator('h1').boundingBox();
-    const chart = await charts.nth(1).locator('svg .role-title-text text').first().boundingBox();
+    const chart = await charts.nth(1).locator('svg .role-title-text text', { hasText: 'time against worst error' }).first().boundingBox();
     expect(Math.abs(chart!.x - text!.x)).toBeLessThanOrEqual(2);
     const family = charts.nth(1);
     await family.locator('svg .mark-symbol path').first().hover();
