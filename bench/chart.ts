@@ -799,11 +799,25 @@ function sceneBoxes(root: SceneItem): Box[] {
   return out;
 }
 
+/**
+ * Vega's SVG without what only a live page uses (ARIA roles and classes, pointer events, empty
+ * background paths) and with coordinates to 0.01 px: the same drawing in about half the bytes.
+ */
+function compactSvg(svg: string): string {
+  return svg.replace(/<[^>]*>/g, (tag) =>
+    tag
+      .replace(/ (?:aria-[a-z]+|role|class)="[^"]*"/g, '')
+      .replace(/ pointer-events="none"| opacity="1"/g, '')
+      .replace(/(\d+\.\d\d)\d+/g, '$1')
+      .replace(/^<path d="M0,0h0v0h0Z"\/>$/, ''),
+  );
+}
+
 /** Renders a Vega-Lite spec to SVG text in Node, with the scenegraph's boxes. */
 export async function renderFigure(name: string, spec: vl.TopLevelSpec): Promise<Figure> {
   const view = new vega.View(vega.parse(compileFigure(spec)), { renderer: 'none' });
   await view.runAsync();
-  const svg = await view.toSVG();
+  const svg = compactSvg(await view.toSVG());
   const boxes = sceneBoxes((view.scenegraph() as unknown as { root: SceneItem }).root);
   const [ox, oy] = view.origin();
   const fig = { name, svg, width: view.width() + 0, height: 0, boxes: boxes.map((b) => ({ ...b, x: b.x + ox, y: b.y + oy })) };
