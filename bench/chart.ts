@@ -817,7 +817,9 @@ function compactSvg(svg: string): string {
 export async function renderFigure(name: string, spec: vl.TopLevelSpec): Promise<Figure> {
   const view = new vega.View(vega.parse(compileFigure(spec)), { renderer: 'none' });
   await view.runAsync();
-  const svg = compactSvg(await view.toSVG());
+  const t = (spec as { title?: string | { text?: string } }).title;
+  const title = typeof t === 'string' ? t : (t?.text ?? name);
+  const svg = compactSvg(await view.toSVG()).replace(/^(<svg[^>]*>)/, `$1<title>${title.replace(/&/g, '&amp;').replace(/</g, '&lt;')}</title>`);
   const boxes = sceneBoxes((view.scenegraph() as unknown as { root: SceneItem }).root);
   const [ox, oy] = view.origin();
   const fig = { name, svg, width: view.width() + 0, height: 0, boxes: boxes.map((b) => ({ ...b, x: b.x + ox, y: b.y + oy })) };
