@@ -449,7 +449,7 @@ function tableSpec(head: string[], align: ('left' | 'right')[], rows: TableRow[]
     width: 12,
     height,
     data: { values },
-    mark: { type: 'point', filled: true, size: 70 },
+    mark: { type: 'point', filled: true, size: 80 },
     encoding: {
       y,
       x: { value: 6 },
@@ -665,6 +665,8 @@ function overviewSpec(results: Results, interactive: boolean, short: ReadonlySet
 // ---------------------------------------------------------------------------------------------
 // rendering
 
+const ANCHORS = ['right', 'left', 'top', 'bottom', 'top-right', 'top-left', 'bottom-right', 'bottom-left'];
+
 /** Vega's label transform for each point layer: names beside their markers, clear of every mark. */
 function addLabels(spec: vega.Spec): vega.Spec {
   const visit = (group: { marks?: vega.Mark[] }): void => {
@@ -696,8 +698,9 @@ function addLabels(spec: vega.Spec): vega.Spec {
             type: 'label',
             size: [PLOT_WIDTH, h],
             sort: { field: 'datum.datum.priority' },
-            anchor: ['right', 'left', 'top', 'bottom', 'top-right', 'top-left', 'bottom-right', 'bottom-left'],
-            offset: [3, 3, 3, 3, 2, 2, 2, 2],
+            // beside the marker first, then a little further out (still read as its name)
+            anchor: [...ANCHORS, ...ANCHORS],
+            offset: [3, 3, 3, 3, 2, 2, 2, 2, 10, 10, 10, 10, 8, 8, 8, 8],
             padding: 0,
           },
         ],
