@@ -250,6 +250,9 @@ interface PlotPoint {
   tip: Record<string, string>;
 }
 
+/** Per table number, what a point shows when its name found no room: its number, or nothing. */
+type Fallback = ReadonlyMap<string, 'number' | 'none'>;
+
 interface PlotOptions {
   /** the libraries the legend shows (none: no legend) */
   legend?: string[];
@@ -266,8 +269,8 @@ interface PlotOptions {
   /** an axis label suffix ('×' for ratios) */
   suffix: string;
   interactive: boolean;
-  /** points whose name did not fit at the first rendering: these show their table number */
-  short: ReadonlySet<string>;
+  /** points whose name found no room at an earlier rendering: their table number, or nothing */
+  short: Fallback;
 }
 
 const PLOT_WIDTH = 620;
@@ -318,7 +321,7 @@ function pointLayer(points: PlotPoint[], y: Spec, o: PlotOptions, name: string):
     x: p.x,
     y: p.y,
     band: p.band === 'floor' ? o.floorTick : o.ceilingTick,
-    label: p.name && !o.short.has(p.key) ? `${p.key} ${p.name}` : p.key,
+    label: o.short.get(p.key) === 'none' ? '' : p.name && !o.short.has(p.key) ? `${p.key} ${p.name}` : p.key,
     // raymath first, then the named points, then the rest: the label transform places in this order
     priority: (p.lib === 'raymath' ? 0 : p.name ? 1 : 2) * 1000 + i,
   }));
@@ -542,7 +545,7 @@ function timeUnit(maxNs: number): { unit: string; div: number } {
 }
 
 /** The spec of one family's figure. */
-function familySpec(results: Results, family: string, interactive: boolean, short: ReadonlySet<string>): vl.TopLevelSpec {
+function familySpec(results: Results, family: string, interactive: boolean, short: Fallback): vl.TopLevelSpec {
   const rows = chartRows(results)
     .filter((r) => r.family === family)
     .sort((a, b) => a.time - b.time);
@@ -601,7 +604,7 @@ function familySpec(results: Results, family: string, interactive: boolean, shor
 }
 
 /** The spec of the overview: per family, raymath's time ratio against its error ratio to the fastest peer. */
-function overviewSpec(results: Results, interactive: boolean, short: ReadonlySet<string>): vl.TopLevelSpec {
+function overviewSpec(results: Results, interactive: boolean, short: Fallback): vl.TopLevelSpec {
   const rows = overviewRows(results);
   const measured = new Set(chartRows(results).map((r) => r.family));
   const left = chartFamilies(results).filter((f) => measured.has(f) && !rows.some((r) => r.family === f));
@@ -833,27 +836,47 @@ export async function renderFigure(name: string, spec: vl.TopLevelSpec): Promise
   return fig;
 }
 
+const overlaps = (a: Box, b: Box): boolean => a.x < b.x + b.w - 0.5 && b.x < a.x + a.w - 0.5 && a.y < b.y + b.h - 0.5 && b.y < a.y + a.h - 0.5;
+
 /**
- * The points whose name the label transform could not place in `first`: drawn again with their
- * table number only (a short label finds room a long one does not).
+ * The points of `fig` whose label is missing, or touches a marker or another text (the label
+ * transform tests a coarse bitmap; this is the scenegraph's exact boxes, as the legibility test reads them).
  */
-function unplaced(first: Figure): Set<string> {
-  const named = new Set(first.boxes.filter((b) => b.kind === 'label' && b.key !== undefined).map((b) => `${b.mark}|${b.key}`));
-  return new Set(first.boxes.filter((b) => b.kind === 'marker' && !named.has(`${(b.mark ?? '').replace('_marks', '_labels')}|${b.key}`)).map((b) => b.key!));
+function unplaced(fig: Figure, fallback: Fallback): string[] {
+  const texts = fig.boxes.filter((b) => b.kind !== 'marker');
+  const markers = fig.boxes.filter((b) => b.kind === 'marker');
+  const bad = new Set<string>();
+  for (const m of markers) if (!fig.boxes.some((b) => b.kind === 'label' && b.key === m.key)) bad.add(m.key!);
+  for (const l of fig.boxes.filter((b) => b.kind === 'label'))
+    if (markers.some((m) => overlaps(l, m)) || texts.some((t) => t !== l && overlaps(l, t))) bad.add(l.key!);
+  return [...bad].filter((k) => fallback.get(k) !== 'none');
+}
+
+/**
+ * Renders a scatter until every label is clear: a name that found no room becomes its table
+ * number, a number that found none goes (the table lists every point). At most three renderings.
+ */
+async function settle(name: string, make: (f: Fallback) => vl.TopLevelSpec): Promise<{ figure: Figure; fallback: Fallback }> {
+  const fallback = new Map<string, 'number' | 'none'>();
+  let figure = await renderFigure(name, make(fallback));
+  for (let round = 0; round < 3; round++) {
+    const bad = unplaced(figure, fallback);
+    if (!bad.length) break;
+    for (const k of bad) fallback.set(k, fallback.has(k) ? 'none' : 'number');
+    figure = await renderFigure(name, make(fallback));
+  }
+  return { figure, fallback };
 }
 
 /** The specs of every figure by file name: the overview, one per family, then the line figures. */
-export function figureSpecs(
-  results: Results,
-  interactive = false,
-): { name: string; spec: vl.TopLevelSpec; make?: (short: ReadonlySet<string>) => vl.TopLevelSpec }[] {
+export function figureSpecs(results: Results, interactive = false): { name: string; spec: vl.TopLevelSpec; make?: (short: Fallback) => vl.TopLevelSpec }[] {
   const families = chartFamilies(results).filter((f) => chartRows(results).some((r) => r.family === f));
-  const overview = (short: ReadonlySet<string>) => overviewSpec(results, interactive, short);
+  const overview = (short: Fallback) => overviewSpec(results, interactive, short);
   return [
-    { name: 'overview', spec: overview(new Set()), make: overview },
+    { name: 'overview', spec: overview(new Map()), make: overview },
     ...families.map((f) => {
-      const make = (short: ReadonlySet<string>) => familySpec(results, f, interactive, short);
-      return { name: familySlug(f), spec: make(new Set()), make };
+      const make = (short: Fallback) => familySpec(results, f, interactive, short);
+      return { name: familySlug(f), spec: make(new Map()), make };
     }),
     ...Object.values(results.figures ?? {})
       .flat()
@@ -864,25 +887,20 @@ export function figureSpecs(
 /** Every figure rendered: the overview first, then one per family, then the line figures. */
 export async function allFigures(results: Results): Promise<Figure[]> {
   const out: Figure[] = [];
-  for (const f of figureSpecs(results)) {
-    const first = await renderFigure(f.name, f.spec);
-    const short = f.make ? unplaced(first) : new Set<string>();
-    out.push(f.make && short.size ? await renderFigure(f.name, f.make(short)) : first);
-  }
+  for (const f of figureSpecs(results)) out.push(f.make ? (await settle(f.name, f.make)).figure : await renderFigure(f.name, f.spec));
   return out;
 }
 
 /**
  * The figures of the docs site: the same specs with tooltips of the exact figures, compiled to
- * Vega (labels included), with the short labels the static rendering found. By file name.
+ * Vega (labels included), with the fallbacks the static rendering settled on. By file name.
  */
 export async function siteFigures(results: Results): Promise<Map<string, vega.Spec>> {
   const out = new Map<string, vega.Spec>();
   const interactive = new Map(figureSpecs(results, true).map((f) => [f.name, f]));
   for (const f of figureSpecs(results)) {
-    const short = f.make ? unplaced(await renderFigure(f.name, f.spec)) : new Set<string>();
     const g = interactive.get(f.name)!;
-    out.set(f.name, compileFigure(g.make ? g.make(short) : g.spec));
+    out.set(f.name, compileFigure(f.make && g.make ? g.make((await settle(f.name, f.make)).fallback) : g.spec));
   }
   return out;
 }
