@@ -1,9 +1,9 @@
 /**
- * The charts are readable at the size a README shows them, read from Vega's scenegraph: every figure is at most GitHub's
- * README width, every text is at least 12 px, no name on a plot overlaps another text or marker,
- * every text stays inside the figure, raymath's points are named and tied markers stay apart.
- * Rendered in memory from the committed results (docs/bench/results.json) and from a small
- * fixture with ties, zeros and NaN.
+ * The charts are readable at the size a README shows them, read from Vega's scenegraph: every
+ * figure is at most GitHub's README width, every text is at least 12 px and inside the figure, no
+ * two texts overlap, no name on a plot covers a marker, every marker is named on the plot or listed
+ * in the table, and raymath's tiers are named. Rendered in memory from the committed results
+ * (docs/bench/results.json) and from a small fixture with ties, zeros and NaN.
  */
 import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
