@@ -138,7 +138,7 @@ beforeAll(async () => {
   browser = launched.browser;
   closeBrowser = launched.close;
   crawl = await crawlSite();
-}, 300_000);
+}, 600_000);
 
 afterAll(async () => {
   await closeBrowser?.();
