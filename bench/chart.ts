@@ -342,8 +342,40 @@ function pointLayer(points: PlotPoint[], y: Spec, o: PlotOptions, name: string):
   };
 }
 
-/** The scatter: a ceiling strip (NaN/∞), the log-log panel and a floor strip (0), sharing x. */
-function scatterSpec(points: PlotPoint[], o: PlotOptions): Spec {
+/**
+ * Markers closer than a marker's width in one panel, pushed apart sideways pair by pair (x only, in
+ * the panel's pixels); the exact figures stay in the table and the tooltip. Whether any moved.
+ */
+function spreadTies(points: PlotPoint[], x: [number, number], y: [number, number] | null): boolean {
+  const GAP = 15;
+  const lx = (v: number) => (PLOT_WIDTH * Math.log(v / x[0])) / Math.log(x[1] / x[0]);
+  const ly = (v: number) => (y ? 14 + ((PLOT_HEIGHT - 28) * Math.log(v / y[0])) / Math.log(y[1] / y[0]) : 0);
+  const pos = points.map((p) => ({ x: lx(p.x), y: ly(p.y) }));
+  let moved = false;
+  for (let round = 0; round < 100; round++) {
+    let again = false;
+    for (let i = 0; i < pos.length; i++)
+      for (let j = i + 1; j < pos.length; j++) {
+        const dx = pos[j].x - pos[i].x,
+          dy = pos[j].y - pos[i].y;
+        if (Math.hypot(dx, dy) >= GAP) continue;
+        const need = (Math.sqrt(GAP * GAP - dy * dy) - Math.abs(dx)) / 2 + 0.01;
+        const dir = dx >= 0 ? 1 : -1;
+        pos[i].x -= dir * need;
+        pos[j].x += dir * need;
+        again = moved = true;
+      }
+    if (!again) break;
+  }
+  points.forEach((p, i) => {
+    p.x = x[0] * (x[1] / x[0]) ** (Math.min(Math.max(pos[i].x, 6), PLOT_WIDTH - 6) / PLOT_WIDTH);
+  });
+  return moved;
+}
+
+/** The scatter: a ceiling strip (NaN/∞), the log-log panel and a floor strip (0), sharing x; whether ties were spread. */
+function scatterSpec(points: PlotPoint[], o: PlotOptions): { spec: Spec; spread: boolean } {
+  points = points.map((p) => ({ ...p }));
   const floor = points.filter((p) => p.band === 'floor'),
     ceiling = points.filter((p) => p.band === 'ceiling'),
     value = points.filter((p) => p.band === 'value');
@@ -376,6 +408,8 @@ function scatterSpec(points: PlotPoint[], o: PlotOptions): Spec {
   // decades the y axis spans: past two, a count below it gives ticks at powers of ten only
   const [y0, y1] = dom ?? [Math.min(...finite), Math.max(...finite)];
   const decades = Math.log10(y1 / y0);
+  const xDomain: [number, number] = [x0 / pad, x1 * pad];
+  const spread = [spreadTies(value, xDomain, [y0, y1]), spreadTies(floor, xDomain, null), spreadTies(ceiling, xDomain, null)].some(Boolean);
   const refs: Spec[] = [];
   if (o.yRef !== undefined)
     refs.push({
@@ -422,7 +456,7 @@ function scatterSpec(points: PlotPoint[], o: PlotOptions): Spec {
   }
   panels.push(main);
   if (floor.length) panels.push(strip(floor, '#def3e4', GREEN, true, 'floor'));
-  return { vconcat: panels, spacing: 0, resolve: { scale: { x: 'shared' } } };
+  return { spec: { vconcat: panels, spacing: 0, resolve: { scale: { x: 'shared' } } }, spread };
 }
 
 /** Lines of text (notes under a plot), one text mark. */
@@ -576,21 +610,23 @@ function familySpec(results: Results, family: string, interactive: boolean, shor
   if (rows.some((r) => r.band === 'ceiling')) notes.push('Top strip: NaN or ∞ returned for some finite input.');
   notes.push("Named on the plot: raymath's tiers, the fastest peer and failing variants (the others by number); the table lists every method.");
   const libs = Object.keys(STYLE).filter((lib) => rows.some((r) => (STYLE[r.lib] ? r.lib : 'bench') === lib));
+  const plot = scatterSpec(points, {
+    legend: libs,
+    xTitle: `time per call (${tu.unit}), log scale`,
+    yTitle: `worst error${unit}, log`,
+    floorTick: '0',
+    ceilingTick: 'NaN/∞',
+    yMinSpan: 10,
+    suffix: '',
+    interactive,
+    short,
+  });
+  if (plot.spread) notes.push('Markers that tie are drawn side by side.');
   return frame(
     `${family}: time against worst error`,
     [`Error metric: ${metric}; the worst over every input regime measured.`, machineLine(results)],
     [
-      scatterSpec(points, {
-        legend: libs,
-        xTitle: `time per call (${tu.unit}), log scale`,
-        yTitle: `worst error${unit}, log`,
-        floorTick: '0',
-        ceilingTick: 'NaN/∞',
-        yMinSpan: 10,
-        suffix: '',
-        interactive,
-        short,
-      }),
+      plot.spec,
       linesSpec(notes),
       tableSpec(
         ['#', 'method', 'time per call', `worst error${unit}`],
@@ -628,20 +664,22 @@ function overviewSpec(results: Results, interactive: boolean, short: Fallback): 
   if (rows.some((r) => r.band === 'floor')) notes.push('Bottom strip: the peer returns NaN/∞, or only raymath is exact.');
   if (rows.some((r) => r.band === 'ceiling')) notes.push('Top strip: raymath returns NaN/∞, or only the peer is exact.');
   notes.push('Points by number where the family name does not fit; the table lists every family.');
+  const plot = scatterSpec(points, {
+    xTitle: 'time ratio: raymath ÷ fastest peer, log scale',
+    yTitle: 'error ratio: raymath ÷ peer, log',
+    floorTick: '→ 0',
+    ceilingTick: '→ ∞',
+    xRef: 1,
+    yRef: 1,
+    yMinSpan: 10,
+    suffix: '×',
+    interactive,
+    short,
+  });
+  if (plot.spread) notes.push('Markers that tie are drawn side by side.');
   const panels: Spec[] = rows.length
     ? [
-        scatterSpec(points, {
-          xTitle: 'time ratio: raymath ÷ fastest peer, log scale',
-          yTitle: 'error ratio: raymath ÷ peer, log',
-          floorTick: '→ 0',
-          ceilingTick: '→ ∞',
-          xRef: 1,
-          yRef: 1,
-          yMinSpan: 10,
-          suffix: '×',
-          interactive,
-          short,
-        }),
+        plot.spec,
         linesSpec(notes),
         tableSpec(
           ['#', 'family', 'raymath / fastest peer', 'time', 'error'],

@@ -115,6 +115,16 @@ describe('charts of a fixture with ties, zeros and NaN', async () => {
     const marks = (name: string) => family.boxes.filter((b) => b.kind === 'marker' && b.mark === name).length;
     expect([marks('ceiling_marks'), marks('plot_marks'), marks('floor_marks')]).toEqual([1, 5, 1]);
   });
+  it('spreads tied markers side by side, and says so', () => {
+    expect(family.svg).toContain('Markers that tie are drawn side by side');
+    const markers = family.boxes.filter((b) => b.kind === 'marker');
+    for (let i = 0; i < markers.length; i++)
+      for (let j = i + 1; j < markers.length; j++) {
+        const [a, b] = [markers[i], markers[j]];
+        const d = Math.hypot(a.x + a.w / 2 - b.x - b.w / 2, a.y + a.h / 2 - b.y - b.h / 2);
+        expect(d, `markers ${a.key} and ${b.key}`).toBeGreaterThanOrEqual(12);
+      }
+  });
   it('names raymath, the fastest peer and the failing variants only', () => {
     const named = chartRows(results).filter((r) => r.named).map((r) => `${r.method}: ${r.role}`).sort();
     expect(named).toEqual(['gl-matrix same: fastest peer', 'raymath exact: raymath', 'raymath fast: raymath', 'variant wrong: failing variant', 'wgpu-matrix nan: failing variant']);
