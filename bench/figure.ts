@@ -1,10 +1,9 @@
 /**
  * Self-describing line figures a family can add beside its accuracy rows (error against a
  * parameter, one line per method): stored as is in results.json under the family's name, and drawn
- * as an SVG line chart (Vega-Lite compiled in Node, as the speed-vs-accuracy chart is).
+ * as an SVG line chart from {@link lineChartSpec} (rendered by bench/chart.ts, as every chart is).
  */
-import * as vega from 'vega';
-import * as vl from 'vega-lite';
+import type * as vl from 'vega-lite';
 
 export interface Axis {
   title: string;
@@ -34,8 +33,11 @@ function axisTitle(a: Axis): string {
   return a.unit ? `${a.title} (${a.unit})` : a.title;
 }
 
-/** A Vega-Lite line chart of the figure: one coloured line per series, text 12 px or larger. */
-export function lineChartSpec(fig: Figure): vl.TopLevelSpec {
+/**
+ * A Vega-Lite line chart of the figure: one coloured line per series, text 12 px or larger;
+ * `interactive` (the docs site) adds a tooltip of each point's figures.
+ */
+export function lineChartSpec(fig: Figure, interactive = false): vl.TopLevelSpec {
   const values = fig.series.flatMap((s) =>
     s.points
       .filter((p) => Number.isFinite(p.x) && Number.isFinite(p.y) && (fig.y.scale !== 'log' || p.y > 0))
@@ -47,7 +49,7 @@ export function lineChartSpec(fig: Figure): vl.TopLevelSpec {
     width: 680,
     height: 400,
     data: { values },
-    mark: { type: 'line', strokeWidth: 2.5 },
+    mark: { type: 'line', strokeWidth: 2.5, ...(interactive ? { point: { size: 30 }, tooltip: { content: 'data' } } : {}) },
     encoding: {
       x: { field: 'x', type: 'quantitative', scale: { type: fig.x.scale }, title: axisTitle(fig.x), axis: { format: '~e' } },
       y: { field: 'y', type: 'quantitative', scale: { type: fig.y.scale }, title: axisTitle(fig.y), axis: { format: '~e' } },
@@ -77,10 +79,4 @@ export function lineChartSpec(fig: Figure): vl.TopLevelSpec {
       legend: { labelFontSize: 12, titleFontSize: 12 },
     },
   } as vl.TopLevelSpec;
-}
-
-/** Renders a Vega-Lite spec to SVG text in Node (no browser, no canvas). */
-export async function renderSvg(spec: vl.TopLevelSpec): Promise<string> {
-  const view = new vega.View(vega.parse(vl.compile(spec).spec), { renderer: 'none' });
-  return view.toSVG();
 }

@@ -9,7 +9,8 @@ import { describe, expect, it } from 'vitest';
 import * as mat4 from '../../src/core/mat4.js';
 import * as batch from '../../src/kernels/batch.js';
 import { F64, METHODS, NAIVE, RTE, SPLIT, distances, glRelativeToEye, largeWorldFamily, largeWorldFigure, pixelOf, pixelWant, plainSplit, scene } from '../../bench/largeworld.js';
-import { lineChartSpec, renderSvg } from '../../bench/figure.js';
+import { lineChartSpec } from '../../bench/figure.js';
+import { renderFigure } from '../../bench/chart.js';
 import { Rng } from '../../oracle/rng.js';
 import { VIEWPORT, clipToPixel, exactDifference, pixel64, shaderTransform } from '../../oracle/largeworld.js';
 import { readFileSync } from 'node:fs';
@@ -86,7 +87,7 @@ describe('large world family', () => {
     expect(fig.x.scale).toBe('log');
     expect(fig.y.scale).toBe('log');
     expect(fig.x.unit && fig.y.unit && fig.title).toBeTruthy();
-    const svg = await renderSvg(lineChartSpec(fig));
+    const { svg } = await renderFigure(fig.id, lineChartSpec(fig));
     const sizes = [...svg.matchAll(/font-size="(\d+(?:\.\d+)?)px"/g)].map((m) => Number(m[1]));
     expect(sizes.length).toBeGreaterThan(10);
     expect(Math.min(...sizes)).toBeGreaterThanOrEqual(12);
