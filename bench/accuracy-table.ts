@@ -1,6 +1,6 @@
 /**
  * docs/accuracy.md from the accuracy records the test suites write with RAYMATH_REPORT=1
- * (test/oracle/report.ts → dist/accuracy/*.json): per module, each measured function with its input
+ * (oracle/report.ts → dist/accuracy/*.json): per module, each measured function with its input
  * set, metric, worst error, bound and the peer's worst where measured. Generated, never typed.
  *
  *   RAYMATH_REPORT=1 npx vitest run && esbuild bench/accuracy-table.ts --bundle --platform=node \
@@ -21,7 +21,7 @@ export function accuracyMarkdown(records: readonly AccuracyRecord[]): string {
   const out: string[] = [
     '# Accuracy',
     '',
-    'Generated from the test suites (`RAYMATH_REPORT=1`, bench/accuracy-table.ts): each row is the worst error a test measured against an independent oracle in test/oracle/, with the bound it asserts.',
+    'Generated from the test suites (`RAYMATH_REPORT=1`, bench/accuracy-table.ts): each row is the worst error a test measured against an independent oracle in oracle/, with the bound it asserts.',
     '',
   ];
   const modules = [...new Set(records.map((r) => r.module))].sort();
