@@ -65,12 +65,10 @@ export function cartesianToSpherical<T extends NumArray>(out: T, v: ReadonlyNumA
 
 /**
  * Switches the handedness of a point, vector or normal: `out = (x, y, −z)`, the reflection
- * S = diag(1, 1, −1) between a right-handed frame (OpenGL, glTF) and the left-handed frame with
- * the same x and y (Direct3D). The three kinds convert alike because S is its own inverse
- * transpose. Exact. Matrices convert as S·M·S (`switchHandednessMatrix`).
- *
- * Cross products do not commute with it: `switchHandedness(a) × switchHandedness(b) =
- * −switchHandedness(a × b)`. Convert the result of a cross product, not its inputs.
+ * S = diag(1, 1, −1) between a right-handed frame (OpenGL, glTF) and the left-handed frame with the
+ * same x and y (Direct3D). Exact. Matrices convert as S·M·S (`switchHandednessMatrix`). Convert the
+ * result of a cross product, not its inputs (it flips sign; docs/rotations.md).
+ * @returns `out`
  */
 export function switchHandedness<T extends NumArray>(out: T, v: ReadonlyNumArray): T {
   out[0] = v[0];

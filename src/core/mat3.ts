@@ -119,12 +119,8 @@ export function cofactor<T extends NumArray>(out: T, a: ReadonlyNumArray): T {
 /**
  * `out = a⁻¹` by cofactors, or `null` (with `out` untouched) when `a` is singular or numerically
  * singular: a zero or non-finite determinant, or a componentwise condition number ρ(|a⁻¹|·|a|)
- * (Bauer–Skeel) of at least {@link SINGULAR_CONDITION} = 2^24 — the same rule as `mat4.invert`.
- * Decided by a Hadamard certificate (|det| / Π‖column‖₂ > 2^-20 proves ρ < 2^24) and otherwise by
- * Collatz–Wielandt bounds along a power iteration (`scalar.conditionBelow`). The rule is invariant
- * under row and column scaling, so `diag(1e-30, 1, 1e30)` inverts, and so does the unit bidiagonal
- * `[1, 0, 0, K, 1, 0, 0, K, 1]` for every K (ρ = 1). (gl-matrix returns `null` only when the
- * determinant is exactly 0.)
+ * (Bauer–Skeel) of at least {@link SINGULAR_CONDITION} = 2^24, the same rule as `mat4.invert`.
+ * Scaling-invariant, so `diag(1e-30, 1, 1e30)` inverts. The rule and how it is decided: docs/inverse.md.
  * @returns `out`, or `null` when `a` is numerically singular
  */
 export function invert<T extends NumArray>(out: T, a: ReadonlyNumArray): T | null {
@@ -235,6 +231,7 @@ export function fromMat3x3f<T extends NumArray>(out: T, data: ReadonlyNumArray, 
  * Instance methods forward to the free functions of this module, mutate `this` and return it.
  */
 export class Mat3 extends Float32Class {
+  /** `Float32Array`, so `slice`, `subarray` and `map` return plain typed arrays (docs/conventions.md). */
   static get [Symbol.species](): Float32ArrayConstructor {
     return Float32Array;
   }
@@ -248,6 +245,7 @@ export class Mat3 extends Float32Class {
    * float32 range.
    */
   constructor(...values: number[]);
+  /** `new Mat3(source)`: copies an array-like or iterable of 9 numbers, column-major. */
   constructor(source: ArrayLike<number> | Iterable<number>);
   constructor(...values: unknown[]) {
     super(9);
@@ -294,15 +292,19 @@ export class Mat3 extends Float32Class {
   clone(): Mat3 {
     return copy(new Mat3(), this);
   }
+  /** Sets `this` to the identity. */
   identity(): this {
     return identity(this);
   }
+  /** Copies the 9 values of `a` into `this`. */
   copy(a: ReadonlyNumArray): this {
     return copy(this, a);
   }
+  /** Per element, |this − b| ≤ epsilon · max(1, |this|, |b|) ({@link equals}). NaN equals nothing. */
   equals(b: ReadonlyNumArray, epsilon: number = EPSILON): boolean {
     return equals(this, b, epsilon);
   }
+  /** Element-wise `===` ({@link exactEquals}). */
   exactEquals(b: ReadonlyNumArray): boolean {
     return exactEquals(this, b);
   }
@@ -318,12 +320,15 @@ export class Mat3 extends Float32Class {
   invert(): this | null {
     return invert(this, this);
   }
+  /** `this = thisᵀ`. */
   transpose(): this {
     return transpose(this, this);
   }
+  /** `this = cof(this) = det · this⁻ᵀ`, defined for singular matrices ({@link cofactor}). */
   cofactor(): this {
     return cofactor(this, this);
   }
+  /** The determinant, in double. */
   determinant(): number {
     return determinant(this);
   }

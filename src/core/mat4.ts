@@ -204,21 +204,11 @@ export function determinant(a: ReadonlyNumArray): number {
 }
 
 /**
- * `out = a⁻¹`, or `null` (with `out` untouched) when `a` is singular or numerically singular.
- *
- * Numerically singular means: the componentwise condition number ρ(|a⁻¹|·|a|) (Bauer–Skeel) is at
- * least {@link SINGULAR_CONDITION} = 2^24, or the determinant is zero or not finite. Decided by (1) the
- * Hadamard certificate |det| / Π‖column‖₂ > 2^-18 (which implies ρ ≤ 64·Π‖column‖₂/|det| < 2^24; the
- * cheap common case), else (2) Collatz–Wielandt bounds along a power iteration on |a⁻¹|·|a|
- * (`scalar.conditionBelow`, shared with `mat3.invert`, {@link invertAffine} and {@link normalMatrix}).
- * ρ is invariant under row and column scaling, so `fromScaling([1e-30, 1e30, 1])` inverts, and so
- * does the unit bidiagonal with any subdiagonal K (ρ = 1, though ‖a‖‖a⁻¹‖ ≈ K⁴); if u·ρ < 1 no
- * perturbation of each entry by its own float32 rounding (u = 2^-24) can make `a` singular. Above
- * the bound the stored inverse would be dominated by the input's rounding. An affine matrix takes
- * {@link invertAffine}'s decision, so the two refuse the same matrices. (gl-matrix returns `null`
- * only when the determinant is exactly 0.)
- *
- * Entries of the inverse that exceed the float32 range become ±Infinity when `out` is a Float32Array.
+ * `out = a⁻¹`, or `null` (with `out` untouched) when `a` is singular or numerically singular: a zero
+ * or non-finite determinant, or a componentwise condition number ρ(|a⁻¹|·|a|) (Bauer–Skeel) of at
+ * least {@link SINGULAR_CONDITION} = 2^24. Scaling-invariant, so `fromScaling([1e-30, 1e30, 1])`
+ * inverts. An affine `a` takes {@link invertAffine}'s decision. Entries beyond the float32 range
+ * become ±Infinity in a Float32Array `out`. The rule and how it is decided: docs/inverse.md.
  * @returns `out`, or `null` when `a` is numerically singular
  */
 export function invert<T extends NumArray>(out: T, a: ReadonlyNumArray): T | null {
@@ -634,17 +624,10 @@ export function getRotation<T extends NumArray>(out: T, m: ReadonlyNumArray): T 
 /**
  * Splits an affine `m = T(t) · R(q) · S(s)` into translation `outT`, unit quaternion `outQ`
  * (`[x, y, z, w]`, `w ≥ 0`) and scale `outS` (gl-matrix's argument order); the inverse of
- * {@link fromRotationTranslationScale}. The last row is ignored.
- *
- * - Non-uniform scale: `s` = the column lengths, `R` = the columns divided by their own length
- *   (gl-matrix 3.4.4 divides by the wrong axis's scale).
- * - Reflection (det of the 3×3 < 0): `s[0]` is negated (x is the mirrored axis) and `q` is the
- *   proper rotation that remains.
- * - Shear: `R` is the orthogonal polar factor of the column-normalized 3×3 (the rotation nearest
- *   to the unit axis directions in the Frobenius norm), `s` the column lengths; `T·R·S` then differs
- *   from `m` by the shear. (Axes already orthogonal to within 2^-22 skip the polar iteration.)
- * - Zero-length or (near-)dependent columns: `R` is built from the longest column, then the next
- *   independent one, completed by a cross product (identity if all are zero). Never NaN for finite `m`.
+ * {@link fromRotationTranslationScale}. The last row is ignored. `s` = the column lengths; a
+ * reflection negates `s[0]`; under shear `R` is the orthogonal polar factor of the column-normalized
+ * 3×3; zero or dependent columns are completed by cross products. Never NaN for finite `m`.
+ * @returns `outQ`
  */
 export function decompose<Q extends NumArray, V extends NumArray, S extends NumArray>(outQ: Q, outT: V, outS: S, m: ReadonlyNumArray): Q {
   const sx = hypot3(m[0], m[1], m[2]), sy = hypot3(m[4], m[5], m[6]), sz = hypot3(m[8], m[9], m[10]);
@@ -745,12 +728,10 @@ function dependentFrame(
 
 /**
  * View matrix of a camera at `eye` looking at `target` (right-handed: the camera looks down its −Z,
- * `up` maps toward +Y). The rows of the 3×3 are orthonormal for every finite input, never NaN:
- * - `up` parallel to the view direction (sin of the angle < 2^-23, or `up` = 0): `up` is replaced by
- *   the coordinate axis least aligned with the view (ties: Y, then Z, then X), so looking straight
- *   down −Y gets +Z as screen-up.
- * - `eye == target`: the view direction is taken as −Z (world), so the result is the rotation that
- *   rolls `up` to screen-up about Z, followed by the translation −eye (gl-matrix returns the identity).
+ * `up` maps toward +Y). The 3×3 rows are orthonormal for every finite input, never NaN: `up` parallel
+ * to the view (sin < 2^-23) or zero is replaced by the axis least aligned with the view (ties: Y, Z,
+ * X); `eye == target` looks down world −Z, then translates by −eye.
+ * @returns `out`
  */
 export function lookAt<T extends NumArray>(out: T, eye: ReadonlyNumArray, target: ReadonlyNumArray, up: ReadonlyNumArray): T {
   // keep in sync with src/core/mat4.ts:targetTo (its copy of these steps, for speed); checked bit for
@@ -911,12 +892,10 @@ function hypot3(x: number, y: number, z: number): number {
 // ---- Cameras: reverse-Z, off-axis frusta, object orientation ----
 
 /**
- * Reverse-Z perspective projection for WebGPU/Vulkan/D3D depth 0..1 (right-handed eye space looking
- * down −Z): `z = −near` maps to 1 and `z = −far` to 0, so the far distances, where a float32 depth
- * buffer needs its precision, land near 0 where float32 has the most. `far = Infinity` (the default)
- * or `null` gives the infinite projection (depth `near / distance`). Use it with a `'greater'` depth
- * test and a depth clear of 0. Same matrix as wgpu-matrix 3.4.2's `mat4.perspectiveReverseZ`
- * (Reed 2015, "Depth Precision Visualized"). Assumes `0 < near < far`, `0 < fovy < π`, `aspect > 0`.
+ * Reverse-Z perspective projection for depth 0..1 (WebGPU/Vulkan/D3D; right-handed eye space looking
+ * down −Z): `z = −near` maps to 1, `z = −far` to 0. `far = Infinity` (default) or `null` is the
+ * infinite projection. Use with a `'greater'` depth test and a depth clear of 0.
+ * Reed 2015, "Depth Precision Visualized". Assumes `0 < near < far`, `0 < fovy < π`, `aspect > 0`.
  * @param fovy vertical field of view, radians
  * @param aspect width / height
  * @returns `out`
@@ -941,9 +920,7 @@ export function perspectiveReverseZ<T extends NumArray>(out: T, fovy: number, as
  * OpenGL off-axis perspective projection (NDC depth −1..1): the near-plane window
  * `[left, right] × [bottom, top]` at `z = −near` maps to `[−1, 1]²`, `z = −near` to depth −1 and
  * `z = −far` to +1. `far = Infinity` (the default, as in {@link perspective}) or `null` gives the
- * infinite limit. Same matrix as gl-matrix's `frustum` for a finite `far` (each entry one correctly
- * rounded quotient where gl-matrix multiplies by a reciprocal).
- * Assumes `left ≠ right`, `bottom ≠ top`, `0 < near < far`.
+ * infinite limit. Assumes `left ≠ right`, `bottom ≠ top`, `0 < near < far`.
  * @returns `out`
  */
 export function frustum<T extends NumArray>(out: T, left: number, right: number, bottom: number, top: number, near: number, far: number | null = Infinity): T {
@@ -987,16 +964,14 @@ export function frustumZO<T extends NumArray>(out: T, left: number, right: numbe
 
 /**
  * Object orientation: the matrix that places an object (or a camera) at `eye` with its −Z axis
- * pointing at `target` and its +Y toward `up` — the inverse of {@link lookAt} (its rotation
- * transposed, bit for bit, translation `eye`), gl-matrix's `targetTo`. The same degenerate rules as
- * `lookAt`: `up` parallel to the view (or zero) is replaced by the axis least aligned with the view,
- * and `eye == target` looks down −Z; the columns are orthonormal for every finite input, never NaN
- * (gl-matrix writes a zero column when `up` is parallel).
+ * pointing at `target` and its +Y toward `up`; the inverse of {@link lookAt} (its rotation transposed,
+ * bit for bit, translation `eye`). The same degenerate rules as `lookAt`; the columns are
+ * orthonormal for every finite input, never NaN.
  * @returns `out`
  */
 export function targetTo<T extends NumArray>(out: T, eye: ReadonlyNumArray, target: ReadonlyNumArray, up: ReadonlyNumArray): T {
   // keep in sync with lookAt (the same operations in the same order: test/core/cameras.test.ts
-  // checks the transpose bit for bit); a copy because building on lookAt costs twice gl-matrix's time
+  // checks the transpose bit for bit); a copy for speed (bench family depth)
   const ex = eye[0], ey = eye[1], ez = eye[2];
   let fx = target[0] - ex, fy = target[1] - ey, fz = target[2] - ez;
   let ux = up[0], uy = up[1], uz = up[2];
@@ -1028,11 +1003,9 @@ export function targetTo<T extends NumArray>(out: T, eye: ReadonlyNumArray, targ
 
 /**
  * The model matrix `m` with its translation taken relative to the eye: `out = m` with
- * `out[12..14] = m[12..14] − eye`, in double, rounded once on store. For an affine `m` this is
- * `translation(−eye) · m`, the model matrix of a camera-relative scene (view matrix built with its eye
- * at the origin). `m` and `eye` may be Float64Arrays of world coordinates (10^7 m and beyond): the
- * float32 translation is then within 1 float32 ulp of the exact relative one. Cf. Cozzi & Ring, 3D
- * Engine Design for Virtual Globes (2011), ch. 5 "Vertex Transform Precision" (rendering relative to eye).
+ * `out[12..14] = m[12..14] − eye`, in double, rounded once on store (for an affine `m`,
+ * `translation(−eye) · m`). `m` and `eye` may be Float64Arrays of world coordinates.
+ * Cozzi & Ring, 3D Engine Design for Virtual Globes (2011), ch. 5 (rendering relative to eye).
  * @returns `out`
  */
 export function relativeToEye<T extends NumArray>(out: T, m: ReadonlyNumArray, eye: ReadonlyNumArray): T {
@@ -1051,6 +1024,7 @@ export function relativeToEye<T extends NumArray>(out: T, m: ReadonlyNumArray, e
  * Instance methods forward to the free functions of this module, mutate `this` and return it.
  */
 export class Mat4 extends Float32Class {
+  /** `Float32Array`, so `slice`, `subarray` and `map` return plain typed arrays (docs/conventions.md). */
   static get [Symbol.species](): Float32ArrayConstructor {
     return Float32Array;
   }
@@ -1064,6 +1038,7 @@ export class Mat4 extends Float32Class {
    * float32 range.
    */
   constructor(...values: number[]);
+  /** `new Mat4(source)`: copies an array-like or iterable of 16 numbers, column-major. */
   constructor(source: ArrayLike<number> | Iterable<number>);
   constructor(...values: unknown[]) {
     super(16);
@@ -1110,15 +1085,19 @@ export class Mat4 extends Float32Class {
   clone(): Mat4 {
     return copy(new Mat4(), this);
   }
+  /** Sets `this` to the identity. */
   identity(): this {
     return identity(this);
   }
+  /** Copies the 16 values of `a` into `this`. */
   copy(a: ReadonlyNumArray): this {
     return copy(this, a);
   }
+  /** Per element, |this − b| ≤ epsilon · max(1, |this|, |b|) ({@link equals}). NaN equals nothing. */
   equals(b: ReadonlyNumArray, epsilon: number = EPSILON): boolean {
     return equals(this, b, epsilon);
   }
+  /** Element-wise `===` ({@link exactEquals}). */
   exactEquals(b: ReadonlyNumArray): boolean {
     return exactEquals(this, b);
   }
@@ -1142,30 +1121,39 @@ export class Mat4 extends Float32Class {
   invertAffine(): this | null {
     return invertAffine(this, this);
   }
+  /** `this = thisᵀ`. */
   transpose(): this {
     return transpose(this, this);
   }
+  /** The determinant, in double ({@link determinant}). */
   determinant(): number {
     return determinant(this);
   }
+  /** `this = this · T(v)`: translation applied first, in the local frame. */
   translate(v: ReadonlyNumArray): this {
     return translate(this, this, v);
   }
+  /** `this = this · S(v)`: scales the first three columns by `v`. */
   scale(v: ReadonlyNumArray): this {
     return scale(this, this, v);
   }
+  /** `this = this · R(axis, rad)`; `axis` is normalized, a zero axis leaves `this` unchanged. */
   rotate(axis: ReadonlyNumArray, rad: number): this {
     return rotate(this, this, axis, rad);
   }
+  /** `this = this · Rx(rad)`. */
   rotateX(rad: number): this {
     return rotateX(this, this, rad);
   }
+  /** `this = this · Ry(rad)`. */
   rotateY(rad: number): this {
     return rotateY(this, this, rad);
   }
+  /** `this = this · Rz(rad)`. */
   rotateZ(rad: number): this {
     return rotateZ(this, this, rad);
   }
+  /** `this = S · this · S`, `S = diag(1, 1, −1, 1)`: the other handedness ({@link switchHandedness}). */
   switchHandedness(): this {
     return switchHandedness(this, this);
   }

@@ -137,8 +137,8 @@ export function fromAxisAngle<T extends NumArray>(out: T, axis: ReadonlyNumArray
 /**
  * Writes the unit rotation axis of `q` to `outAxis` and returns the rotation angle in `[0, 2π]`
  * (for `w < 0` the angle is above π, as in gl-matrix: `q` and `−q` give θ and 2π − θ).
- * Computed as `2·atan2(|xyz|, w)`: accurate for tiny angles, never NaN (gl-matrix's `acos(w)` is NaN
- * when `w` rounds above 1), and correct for non-unit `q`. With no rotation (`xyz = 0`) the axis is `(1, 0, 0)`.
+ * Computed as `2·atan2(|xyz|, w)`: accurate for tiny angles, never NaN (docs/peers.md), and
+ * correct for non-unit `q`. With no rotation (`xyz = 0`) the axis is `(1, 0, 0)`.
  * @param outAxis - receives the unit axis (3 components)
  * @returns the rotation angle in radians, in `[0, 2π]`
  */
@@ -197,13 +197,10 @@ const eulerR = /*@__PURE__*/ new Float64Array(11);
 
 /**
  * Euler angles (radians) of the rotation `q`, written to `out` as `[x, y, z]` so that
- * `fromEuler(p, out[0], out[1], out[2], order)` is the same rotation as `q` (up to sign).
- * The middle angle of the order is in `[−π/2, π/2]`, the others in `(−π, π]`. Any nonzero `q`
- * (normalization is implicit); the zero quaternion gives zeros. At gimbal lock (cos of the middle
- * angle below {@link GIMBAL_COS}) only the sum or difference of the outer angles is defined: the
- * innermost (first applied) angle is set to 0. Angles come from `atan2` of matrix entries
- * (the middle one from `atan2(sin, cos)`, never `asin`), so they stay accurate next to the lock.
- * The same extraction as `mat4.getEuler`, applied to the rotation matrix of `q`.
+ * `fromEuler(p, out[0], out[1], out[2], order)` is the same rotation as `q` (up to sign). The middle
+ * angle is in `[−π/2, π/2]`, the others in `(−π, π]`. Any nonzero `q`; the zero quaternion gives
+ * zeros. At gimbal lock (cos of the middle angle below {@link GIMBAL_COS}) the innermost angle is 0.
+ * The same extraction as `mat4.getEuler` (docs/rotations.md).
  * @throws RangeError for an order outside the six.
  */
 export function toEuler<T extends NumArray>(out: T, q: ReadonlyNumArray, order: EulerOrder = 'zyx'): T {
@@ -235,13 +232,11 @@ function eulerAxis(order: string, where: string): number {
 
 
 /**
- * The unit quaternion of a rotation matrix `m` (column-major 3×3, `m[c*3 + r]`).
- * Shepperd's method (Shepperd 1978, "Quaternion from rotation matrix"): of the four values
- * 4w², 4x², 4y², 4z² computable from the diagonal, take the square root of the largest (it is at
- * least 1, since they sum to 4), so no division is ever by a small number — robust for every
- * rotation, including 180° turns (trace ≈ −1). The result is normalized and has `w ≥ 0`.
- * A matrix that is only close to a rotation (float32 rounding, a leftover scale) gives the nearest
- * sensible unit quaternion; never NaN for finite input in float32 range.
+ * The unit quaternion (`w ≥ 0`) of a rotation matrix `m` (column-major 3×3, `m[c*3 + r]`), robust
+ * for every rotation including 180° turns. A matrix only close to a rotation gives the nearest
+ * sensible unit quaternion; never NaN for finite input in the float32 range.
+ * Shepperd 1978, "Quaternion from rotation matrix" (docs/rotations.md).
+ * @returns `out`
  */
 export function fromMat3<T extends NumArray>(out: T, m: ReadonlyNumArray): T {
   const m00 = m[0], m10 = m[1], m20 = m[2];
@@ -301,13 +296,11 @@ export function rotateVec3<T extends NumArray>(out: T, q: ReadonlyNumArray, v: R
 
 /**
  * Spherical linear interpolation from `a` (t = 0) to `b` (t = 1) along the shorter arc (uses `−b`
- * when `a·b < 0`), returning exactly `a` at t = 0 and exactly `b` (or `−b`) at t = 1, at constant angular speed; `t` outside [0, 1] extrapolates. Assumes unit inputs;
- * the result is then unit (to float32 rounding). The slerp of `q` and `−q` is `q`. Non-unit input
- * gives a finite (not meaningful) result, never NaN.
- * The angle comes from the chord, θ = 2·asin(|a − b|/2) (pbrt-v4, `AngleBetween`/`Slerp`), and
- * sin θ = 2 sin(θ/2) cos(θ/2), so it is accurate at every angle, including tiny ones where
- * `acos(a·b)` loses everything. When the half-chord is below 1e-6 (rotation angle below about 4e-6 rad)
- * the weights are the linear ones `1 − t`, `t`, which are then exact to 1e-12.
+ * when `a·b < 0`), exactly `a` at t = 0 and `b` (or `−b`) at t = 1, at constant angular speed; `t`
+ * outside [0, 1] extrapolates. Assumes unit inputs (the result is then unit); the slerp of `q` and
+ * `−q` is `q`; non-unit input gives a finite result, never NaN. Accurate at every angle.
+ * pbrt-v4, `Slerp` (half-chord angle; docs/rotations.md).
+ * @returns `out`
  */
 export function slerp<T extends NumArray>(out: T, a: ReadonlyNumArray, b: ReadonlyNumArray, t: number): T {
   // the endpoints exactly: the arc's weights sin((1 − t)θ)/sin θ and sin(tθ)/sin θ are 0 and 1
@@ -449,6 +442,7 @@ export function rotationTo<T extends NumArray>(out: T, a: ReadonlyNumArray, b: R
  * Node's `util.inspect` prints `Quat(x, y, z, w)`.
  */
 export class Quat extends Float32Class {
+  /** `Float32Array`, so `slice`, `subarray` and `map` return plain typed arrays (docs/conventions.md). */
   static get [Symbol.species](): Float32ArrayConstructor {
     return Float32Array;
   }
@@ -461,6 +455,7 @@ export class Quat extends Float32Class {
    * have 4 elements.
    */
   constructor(x?: number, y?: number, z?: number, w?: number);
+  /** `new Quat(source)`: copies an array-like or iterable of four numbers `[x, y, z, w]`. */
   constructor(source: ArrayLike<number> | Iterable<number>);
   constructor(x: unknown = 0, y: unknown = 0, z: unknown = 0, w: unknown = 1) {
     super(4);
@@ -517,12 +512,16 @@ export class Quat extends Float32Class {
   }
 
 
+  /** The vector part's x, `this[0]`. */
   get x(): number { return this[0]; }
   set x(v: number) { this[0] = v; }
+  /** The vector part's y, `this[1]`. */
   get y(): number { return this[1]; }
   set y(v: number) { this[1] = v; }
+  /** The vector part's z, `this[2]`. */
   get z(): number { return this[2]; }
   set z(v: number) { this[2] = v; }
+  /** The scalar part, `this[3]`. */
   get w(): number { return this[3]; }
   set w(v: number) { this[3] = v; }
 
@@ -559,6 +558,7 @@ export class Quat extends Float32Class {
    * `out` (a new {@link Vec3} without one). The form `toEuler(out, order)` is deprecated (one release).
    */
   toEuler(order?: EulerOrder): Vec3;
+  /** This rotation's Euler angles for `order`, written to `out`; returns `out`. */
   toEuler<T extends NumArray>(order: EulerOrder | undefined, out: T): T;
   /** @deprecated Use `toEuler(order, out)`. */
   toEuler<T extends NumArray>(out: T, order?: EulerOrder): T;
@@ -570,6 +570,7 @@ export class Quat extends Float32Class {
   getAxisAngle(outAxis: NumArray): number { return getAxisAngle(outAxis, this); }
   /** `v` rotated by this (unit) quaternion ({@link rotateVec3}), written to `out` (a new {@link Vec3} without one). */
   rotateVec3(v: ReadonlyNumArray): Vec3;
+  /** `v` rotated by this (unit) quaternion, written to `out`; returns `out`. */
   rotateVec3<T extends NumArray>(v: ReadonlyNumArray, out: T): T;
   rotateVec3(v: ReadonlyNumArray, out: NumArray = new Vec3()): NumArray { return rotateVec3(out, this, v); }
   /** 4D dot product with `b`. */

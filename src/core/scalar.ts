@@ -13,6 +13,7 @@
  */
 export interface NumArray {
   [index: number]: number;
+  /** The element count. */
   readonly length: number;
 }
 
@@ -306,9 +307,9 @@ export function checkCount(where: string, count: number | undefined, available: 
  */
 export const SINGULAR_CONDITION = 16777216;
 
-// Hadamard certificates: with N the column-normalized matrix, ρ(|N⁻¹||N|) ≤ 64/|det N| (4×4) and
-// ≤ 16/|det N| (3×3), so |det N| above 64·2^-24 (16·2^-24) proves the condition is below 2^24. Squared.
+/** The 4×4 Hadamard certificate: `det² / Π‖column‖₂² > 2^-36` proves ρ(|a⁻¹||a|) < 2^24 (docs/inverse.md). */
 export const HADAMARD_4 = 2 ** -36;
+/** The 3×3 Hadamard certificate: `det² / Π‖column‖₂² > 2^-40` proves ρ(|a⁻¹||a|) < 2^24 (docs/inverse.md). */
 export const HADAMARD_3 = 2 ** -40;
 
 /**
@@ -331,16 +332,9 @@ const CONDITION_X = /*@__PURE__*/ new Float64Array(4);
 /**
  * Whether ρ(|inv|·|a|) < {@link SINGULAR_CONDITION}, for an `n`×`n` matrix `a` (n = 3 or 4; entry
  * (row r, column c) at `a[c * stride + r]`) and its inverse `inv` (column-major, `inv[c * n + r]`).
- * The cold path of the inversions, after the Hadamard certificate failed.
- *
- * Power iteration on the non-negative B = |inv|·|a| from x = 1/‖column‖₁ (the scaling-invariant
- * start), with the Collatz–Wielandt bounds on ρ(B) (Horn & Johnson, Matrix Analysis, §8.1): for
- * v_k = B^k x, min over v_{k−1} > 0 of (v_k / v_{k−1}) ≤ ρ ≤ max of it (when v_{k−1} > 0), and
- * ρ^k ≤ max(v_k / x). True as soon as an upper bound is below the limit, false as soon as a
- * lower bound reaches it; after 64 steps (only when ρ lies within a small factor of the limit) by the
- * geometric mean of the best bounds. So a matrix with ρ ≥ 2^24 is never accepted, and one with ρ
- * below it is refused only inside that band — and not at all when B is triangular or has one
- * dominant eigenvalue. Rounding of B in double is far below the band.
+ * The cold path of the inversions, after the Hadamard certificate failed: Collatz–Wielandt bounds
+ * along a power iteration on |inv|·|a|. Never accepts ρ ≥ 2^24; may refuse ρ just below it.
+ * Horn & Johnson, Matrix Analysis, §8.1 (docs/inverse.md).
  */
 export function conditionBelow(a: ArrayLike<number>, stride: number, inv: ArrayLike<number>, n: number): boolean {
   const L = SINGULAR_CONDITION;

@@ -261,15 +261,11 @@ export function exactEquals(a: ReadonlyNumArray, b: ReadonlyNumArray): boolean {
 }
 
 /**
- * Transforms the point `p` by the column-major 4×4 matrix `m` (translation in m[12..14]) and
- * divides by the homogeneous w, like gl-matrix's `transformMat4` (the same expression, so the
- * results agree bit for bit whenever w ≠ 0). Works for affine and projective matrices.
- *
- * w = 0 (a point on the plane a projection sends to infinity): the result is the point at
- * infinity in the direction of (x, y, z) = the first three rows applied to p: each nonzero
- * component becomes ±Infinity with its own sign, each zero component stays 0. Never NaN for
- * finite input. gl-matrix instead replaces w = 0 by 1 and returns (x, y, z) undivided, which is
- * discontinuous (w = 1e-30 gives 1e30·(x, y, z), w = 0 gives (x, y, z)).
+ * Transforms the point `p` by the column-major 4×4 matrix `m` (translation in m[12..14]) and divides
+ * by the homogeneous w, bit for bit gl-matrix's `transformMat4` whenever w ≠ 0. Affine or projective.
+ * w = 0: the point at infinity in the direction of (x, y, z), each nonzero component ±Infinity with
+ * its own sign, each zero component 0 ({@link divideByW}'s rule). Never NaN for finite input.
+ * @returns `out`
  */
 export function transformPoint<T extends NumArray>(out: T, p: ReadonlyNumArray, m: ReadonlyNumArray): T {
   const x = p[0], y = p[1], z = p[2];
@@ -292,10 +288,9 @@ function transformPointAtInfinity<T extends NumArray>(out: T, x: number, y: numb
 
 /**
  * The point `(x, y, z) / w` of homogeneous coordinates, with the one rule at `w = 0` that
- * {@link transformPoint} uses (and that rays, `batch` and `vec4.toVec3` share): the point at infinity
- * in the direction of `(x, y, z)`, each nonzero component ±Infinity with its own sign and each zero
- * component 0 — the continuous limit of `w → 0⁺`, never NaN for finite input. For `w ≠ 0` it is the
- * plain division (so a tiny `w` of either sign gives large values of the matching signs).
+ * {@link transformPoint}, rays, `batch` and `vec4.toVec3` share: the point at infinity in the
+ * direction of `(x, y, z)`, each nonzero component ±Infinity with its own sign and each zero
+ * component 0 (the limit as `w → 0⁺`), never NaN for finite input. For `w ≠ 0`, plain division.
  * @param out - receives the three components; may be any writable array-like
  * @returns `out`
  */
@@ -327,15 +322,11 @@ export function transformVector<T extends NumArray>(out: T, v: ReadonlyNumArray,
 
 /**
  * Transforms the surface normal `n` by the column-major 4×4 `m` and normalizes: the direction of
- * (M⁻¹)ᵀ·n for M = the upper 3×3 of `m` (the linear part of an affine transform; the projective
- * row is ignored).
- *
- * Computed as sign(det M) · cof(M) · n, since (M⁻¹)ᵀ = cof(M) / det M: no division, so it stays
- * finite and right for singular M. A flattening scale (0, 1, 1) sends every normal with an x
- * component to ±x (the flattened surface's normal) and the others to the zero vector; the sign of
- * the determinant keeps outward normals outward under a mirror such as scale (−1, 1, 1), exactly
- * as the inverse transpose does. A matrix of rank ≤ 1 gives the zero vector. Never NaN for finite
- * input in the float32 range (doubles beyond about 1e50 overflow to 0 or NaN).
+ * (M⁻¹)ᵀ·n for M = the upper 3×3 of `m` (the projective row is ignored), computed as
+ * sign(det M)·cof(M)·n: no division, so it stays finite for singular M, and outward normals stay
+ * outward under a mirror. Rank ≤ 1 gives the zero vector. Never NaN for finite input in the float32
+ * range. Derivation: docs/normals.md.
+ * @returns `out`
  */
 export function transformNormal<T extends NumArray>(out: T, n: ReadonlyNumArray, m: ReadonlyNumArray): T {
   const nx = n[0], ny = n[1], nz = n[2];
@@ -431,12 +422,11 @@ export function triangleNormal<T extends NumArray>(out: T, a: ReadonlyNumArray, 
 }
 
 /**
- * A double vector as the float32 pair a shader adds back (`high + low`, e.g. a world position and a
- * split eye): `high = fround(v)`, `low = fround(v − high)` per component, rounded even into a
- * Float64Array. |high + low − v| ≤ max(2^-48·|v|, 2^-150); low = 0 when v is a float32, and when
- * high is not finite (NaN, ±Infinity, a v beyond float32), so finite input never gives NaN.
- * `outHigh` or `outLow` may alias `v`. Cf. Cozzi & Ring, 3D Engine Design for Virtual Globes
- * (2011), ch. 5 (GPU relative to eye, DSFUN90's double-single encoding).
+ * A double vector as the float32 pair a shader adds back (`high + low`): `high = fround(v)`,
+ * `low = fround(v − high)` per component, rounded even into a Float64Array. |high + low − v| ≤
+ * max(2^-48·|v|, 2^-150); low = 0 when v is a float32 or high is not finite, so finite input never
+ * gives NaN. `outHigh` or `outLow` may alias `v`.
+ * Cozzi & Ring, 3D Engine Design for Virtual Globes (2011), ch. 5 (DSFUN90's double-single encoding).
  * @returns `outHigh`
  */
 export function splitHighLow<T extends NumArray>(outHigh: T, outLow: NumArray, v: ReadonlyNumArray): T {
@@ -455,13 +445,12 @@ export function splitHighLow<T extends NumArray>(outHigh: T, outLow: NumArray, v
 /**
  * A 3-vector, point or normal stored in a `Float32Array` of length 3. Instance methods forward to
  * the free functions of this module, mutate `this` and return it, so they chain:
- * `new Vec3(1, 2, 3).normalize().scale(2)`. `v.length` is the element count (3), as for every
- * typed array, so the Euclidean length is the method `v.len()` — the same name as `Quat.len()`
- * (gl-matrix's alias of `length`) — and its square `v.lengthSq()`, like the free functions.
- * `slice`, `map`, `subarray` return plain `Float32Array`s. `JSON.stringify` writes `toJSON()`,
- * which {@link Vec3.fromJSON} reads back bit for bit; Node's `util.inspect` prints `Vec3(1, 2, 3)`.
+ * `new Vec3(1, 2, 3).normalize().scale(2)`. `v.length` is the element count (3), as for every typed
+ * array; the Euclidean length is `v.len()` (as `Quat.len()`), its square `v.lengthSq()`.
+ * The class contract (species, JSON, inspect): docs/conventions.md.
  */
 export class Vec3 extends Float32Class {
+  /** `Float32Array`, so `slice`, `subarray` and `map` return plain typed arrays (docs/conventions.md). */
   static get [Symbol.species](): Float32ArrayConstructor {
     return Float32Array;
   }
@@ -475,6 +464,7 @@ export class Vec3 extends Float32Class {
    * have 3 elements.
    */
   constructor(x?: number, y?: number, z?: number);
+  /** `new Vec3(source)`: copies an array-like or iterable of three numbers (as the first signature's rules). */
   constructor(source: ArrayLike<number> | Iterable<number>);
   constructor(x: unknown = 0, y: unknown = 0, z: unknown = 0) {
     super(3);
@@ -532,18 +522,21 @@ export class Vec3 extends Float32Class {
   }
 
 
+  /** The first component, `this[0]`. */
   get x(): number {
     return this[0];
   }
   set x(v: number) {
     this[0] = v;
   }
+  /** The second component, `this[1]`. */
   get y(): number {
     return this[1];
   }
   set y(v: number) {
     this[1] = v;
   }
+  /** The third component, `this[2]`. */
   get z(): number {
     return this[2];
   }
@@ -576,27 +569,35 @@ export class Vec3 extends Float32Class {
   setValues(x: number, y: number, z: number): this {
     return set(this, x, y, z);
   }
+  /** Copies the three components of `a` into `this`. */
   copy(a: ReadonlyNumArray): this {
     return copy(this, a);
   }
+  /** Sets `this` to `(0, 0, 0)`. */
   zero(): this {
     return zero(this);
   }
+  /** `this = this + b`. */
   add(b: ReadonlyNumArray): this {
     return add(this, this, b);
   }
+  /** `this = this − b`. */
   sub(b: ReadonlyNumArray): this {
     return sub(this, this, b);
   }
+  /** `this = this · b` per component. */
   multiply(b: ReadonlyNumArray): this {
     return multiply(this, this, b);
   }
+  /** Per-component minimum of `this` and `b` ({@link min}'s NaN rule). */
   min(b: ReadonlyNumArray): this {
     return min(this, this, b);
   }
+  /** Per-component maximum of `this` and `b` ({@link max}'s NaN rule). */
   max(b: ReadonlyNumArray): this {
     return max(this, this, b);
   }
+  /** `this = this · s`. */
   scale(s: number): this {
     return scale(this, this, s);
   }
@@ -604,6 +605,7 @@ export class Vec3 extends Float32Class {
   scaleAndAdd(b: ReadonlyNumArray, s: number): this {
     return scaleAndAdd(this, this, b, s);
   }
+  /** `this = −this`. */
   negate(): this {
     return negate(this, this);
   }
@@ -611,33 +613,43 @@ export class Vec3 extends Float32Class {
   cross(b: ReadonlyNumArray): this {
     return cross(this, this, b);
   }
+  /** `this = this / |this|`; the zero vector stays zero, never NaN ({@link normalize}). */
   normalize(): this {
     return normalize(this, this);
   }
+  /** `this = this + t · (b − this)`. */
   lerp(b: ReadonlyNumArray, t: number): this {
     return lerp(this, this, b, t);
   }
+  /** `this` as a point by the 4×4 `m`, divided by w ({@link transformPoint}). */
   transformPoint(m: ReadonlyNumArray): this {
     return transformPoint(this, this, m);
   }
+  /** `this` as a direction by the upper 3×3 of `m`, no translation ({@link transformVector}). */
   transformVector(m: ReadonlyNumArray): this {
     return transformVector(this, this, m);
   }
+  /** `this` as a normal by the inverse transpose of `m`'s 3×3, normalized ({@link transformNormal}). */
   transformNormal(m: ReadonlyNumArray): this {
     return transformNormal(this, this, m);
   }
+  /** `this` rotated by the unit quaternion `q` ({@link transformQuat}). */
   transformQuat(q: ReadonlyNumArray): this {
     return transformQuat(this, this, q);
   }
+  /** The dot product `this · b`. */
   dot(b: ReadonlyNumArray): number {
     return dot(this, b);
   }
+  /** The Euclidean distance from `this` to `b`. */
   distance(b: ReadonlyNumArray): number {
     return distance(this, b);
   }
+  /** The squared distance from `this` to `b`. */
   distanceSq(b: ReadonlyNumArray): number {
     return distanceSq(this, b);
   }
+  /** The angle between `this` and `b` in `[0, π]`, accurate near 0 and π ({@link angle}). */
   angle(b: ReadonlyNumArray): number {
     return angle(this, b);
   }
@@ -645,6 +657,7 @@ export class Vec3 extends Float32Class {
   equals(b: ReadonlyNumArray, epsilon: number = EPSILON): boolean {
     return equals(this, b, epsilon);
   }
+  /** Component-wise `===` ({@link exactEquals}). */
   exactEquals(b: ReadonlyNumArray): boolean {
     return exactEquals(this, b);
   }
