@@ -32,11 +32,13 @@ export type { DepthConvention } from '../core/mat4.js';
 
 /** A frustum: 24 numbers, six planes `[nx, ny, nz, d]` (left, right, bottom, top, near, far). */
 export interface FrustumLike {
+  /** The six planes `[nx, ny, nz, d]`, packed: 24 numbers. */
   readonly data: ReadonlyNumArray;
 }
 
 /** A writable frustum (the `out` of {@link fromMatrix}). */
 export interface MutableFrustumLike {
+  /** The six planes `[nx, ny, nz, d]`, packed: 24 numbers. */
   data: NumArray;
 }
 
@@ -299,6 +301,7 @@ export function intersectsOBB(f: FrustumLike, box: OBBLike): boolean {
 
 /** JSON form of a {@link Frustum}: six planes of four numbers. */
 export interface FrustumJSON {
+  /** Six planes of four numbers (non-finite values and −0 as strings). */
   planes: (number | string)[][];
 }
 

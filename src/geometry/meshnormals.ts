@@ -41,19 +41,10 @@ function accumulatorFor(length: number): Float64Array {
 }
 
 /**
- * Unit normal of every triangle, packed: `out[3t..3t+2]` is the normal of triangle `t`,
- * `normalize((p1 − p0) × (p2 − p0))`.
- *
- * Every index must be an integer in `[0, positions.length / 3)`: anything else (negative,
- * non-integer, NaN, out of range) is a RangeError, checked in one pass before any work. A trailing
- * partial triangle (`indices.length` not a multiple of 3) is ignored. `out` must hold
- * `indices.length` numbers (extra entries are left alone) and must not overlap `positions` (each
- * normal is stored while later triangles still read positions). A degenerate triangle (repeated or
- * collinear vertices, zero area in double) gets the zero vector, never NaN. In double, float32
- * coordinates can neither overflow nor underflow the cross product, so every triangle whose
- * float32 area is not zero gets a unit normal.
- *
- * @param out packed normals written, one per triangle
+ * Unit normal of every triangle, packed: `out[3t..3t+2]` = `normalize((p1 − p0) × (p2 − p0))`.
+ * Every index must be an integer in `[0, positions.length / 3)` (RangeError otherwise, checked before
+ * any work); a trailing partial triangle is ignored. `out` holds `indices.length` numbers and must
+ * not overlap `positions`. A degenerate triangle (zero area in double) gets the zero vector, never NaN.
  * @param positions packed vertex positions
  * @param indices three vertex indices per triangle
  * @returns `out`
@@ -82,29 +73,11 @@ export function triangleNormals<T extends NumArray>(out: T, positions: ReadonlyN
 }
 
 /**
- * Smooth per-vertex normals of an indexed triangle mesh: at each vertex, the normalized sum of the
- * normals of the triangles that use it, weighted by
- * - `'angle'` (default): the triangle's unit normal times its corner angle at that vertex
- *   (Thürmer & Wüthrich 1998, "Computing vertex normals from polygonal facets"). The result
- *   depends only on the surface, not on how it is cut into triangles: splitting a face leaves it
- *   unchanged, and on a UV sphere its error against the true normal falls as h² with the
- *   spacing h (area weighting's as h). Corner angles are `atan2(|e1 × e2|, e1 · e2)`, accurate
- *   for slivers;
- * - `'area'`: the unnormalized cross product, i.e. the unit normal times twice the area (what
- *   three.js's `computeVertexNormals` does). Cheaper; large faces dominate.
- *
- * One pass over the triangles, then one over the vertices; the sums are kept in double in a
- * module-level buffer that grows to the largest mesh seen (24 bytes per vertex, the only
- * allocation). `out` must hold `positions.length`
- * numbers and may be `positions` itself. Every index must be an integer in `[0, positions.length / 3)`
- * (RangeError otherwise, checked in one pass before any work; a trailing partial triangle is
- * ignored). Degenerate triangles (zero area in double) contribute nothing; a vertex no
- * non-degenerate triangle uses, or whose weighted normals cancel exactly, gets the zero vector.
- * Never NaN for finite input.
- *
- * @param out packed normals written, one per vertex (may be `positions`)
- * @param positions packed vertex positions
- * @param indices three vertex indices per triangle
+ * Smooth per-vertex normals of an indexed mesh: at each vertex the normalized sum of its triangles'
+ * normals, weighted by corner angle (`'angle'`, default; Thürmer & Wüthrich 1998, independent of the
+ * triangulation) or by area (`'area'`, cheaper). `out` holds `positions.length` numbers and may be
+ * `positions`. Indices as {@link triangleNormals} (RangeError). A vertex with no non-degenerate
+ * triangle, or whose normals cancel, gets the zero vector; never NaN. Weighting: docs/normals.md.
  * @param weighting `'angle'` (default) or `'area'`; anything else is a RangeError
  * @returns `out`
  */

@@ -22,15 +22,21 @@ import { Mat3 } from '../core/mat3.js';
 
 /** A box given by its centre, half extents and rotation (column-major 3×3; columns are the unit axes). */
 export interface OBBLike {
+  /** The centre point, 3 components. */
   center: ReadonlyNumArray;
+  /** Half the box's size along each of its axes, 3 components (negative: empty). */
   halfExtents: ReadonlyNumArray;
+  /** Column-major 3×3 whose columns are the box's unit axes. */
   rotation: ReadonlyNumArray;
 }
 
 /** A writable box (the `out` of the functions here). */
 export interface MutableOBBLike {
+  /** The centre point, 3 components. */
   center: NumArray;
+  /** Half the box's size along each of its axes, 3 components. */
   halfExtents: NumArray;
+  /** Column-major 3×3 whose columns are the box's unit axes. */
   rotation: NumArray;
 }
 
@@ -163,32 +169,12 @@ function overlapInFrameOfA(
 }
 
 /**
- * True when the two closed boxes overlap (touching counts), by the full 15-axis separating-axis
- * test: the three face normals of each box and the nine cross products of their edges
- * (Ericson, Real-Time Collision Detection §4.4.1).
- *
- * Robust for float32 axes that are almost parallel. Everything is computed in double from the
- * stored values, in a's frame: R_ij = A_i·B_j, t = Aᵀ(c_b − c_a). Ericson's edge tests take B's
- * radius on A_i × B_j from |R| by the identity (A_i × B_j)·B_k = ±R_il, true only for an exactly
- * orthonormal R; with float32 axes it is off by ~1e-7, more than the whole radius when the edges
- * are nearly parallel, and overlapping boxes come out "separated" (three.js r187). Here that
- * radius is the 2×2 minor of R it really is (the exact projection of B's stored axes), and each
- * edge test carries a slack of {@link SAT_EDGE_SLACK}·(|t| + Σe) for double roundoff when the
- * edges are parallel to double precision.
- *
- * Margin: the result is exact for boxes whose axes are within float32 rounding of the stored ones
- * (the precision to which the stored axes define a box at all), so pairs whose gap or penetration
- * depth is below ≈ 1e-7·(Σ half extents of both + centre distance) may go either way; everything
- * else is right. The measured worst disagreement against a float64 15-axis reference, the
- * adversarial float32 beams (and three.js's false separations on them) and the alternative fixes
- * that were measured (an ε on |R|, skipping edge axes, re-orthonormalizing R) are in
- * docs/accuracy.md and docs/stability.md (test/geometry/obb.test.ts, test/stability/obb.test.ts).
- *
- * Assumes each rotation's columns are unit and orthogonal to about float32 precision (either
- * handedness); an empty box (a negative half extent, −Infinity for the empty box) intersects
- * nothing. A NaN centre or axis gives `true` (a NaN half extent counts as empty).
- *
- * @returns true when the boxes share a point
+ * True when the two closed boxes overlap (touching counts), by the full 15-axis separating-axis test
+ * (Ericson, Real-Time Collision Detection §4.4.1), computed in double in a's frame and robust for
+ * float32 axes that are almost parallel: the edge axes use the exact projection of B's stored axes,
+ * with a slack of {@link SAT_EDGE_SLACK}. Pairs whose gap or depth is within float32 rounding of their
+ * size may go either way (docs/obb.md). Assumes unit orthogonal axes (either handedness). An empty
+ * box intersects nothing; a NaN centre or axis gives `true` (a NaN half extent counts as empty).
  */
 export function intersects(a: OBBLike, b: OBBLike): boolean {
   const ma = a.rotation, mb = b.rotation, ca = a.center, cb = b.center, ha = a.halfExtents, hb = b.halfExtents;
@@ -320,23 +306,11 @@ export function closestPoint<T extends NumArray>(out: T, o: OBBLike, p: Readonly
 }
 
 /**
- * Distance along the ray to where it enters the closed box: the smallest `t` in `[0, ray.tMax]`
- * with `origin + t·direction` in the box, `0` when the origin is inside (or on a face), `Infinity`
- * on a miss. `t` is in units of `direction` (not renormalized).
- *
- * Projects the ray's origin (relative to the centre) and direction onto the box's three axes and
- * runs a slab test against `[−e_i, e_i]`: no 4×4 inverse (three.js's `OBB.intersectRay` inverts
- * one per call). Far slab distances are padded by {@link OBB_RAY_FAR_PAD} against the roundoff of
- * the slab arithmetic. Rays that pass within about 1e-7 of the box's size of an edge (the precision
- * to which float32 axes define the box) may go either way: a ray that misses the box grown by 1e-6
- * of its size is a miss, one that hits the box shrunk by that much is a hit (the measured entry
- * error against a box-frame slab test in double is in docs/accuracy.md). NaN-safe like
- * the AABB slab test: a zero direction component with the origin
- * on that slab's plane touches the box; a NaN in the origin, direction or `tMax`, a negative
- * `tMax`, or the empty box is a miss. Assumes unit orthogonal axes.
- *
- * @param o the closed oriented box
- * @param ray origin, direction (any length) and `tMax`
+ * Distance along the ray to where it enters the closed box: the smallest `t` in `[0, ray.tMax]` with
+ * `origin + t·direction` in the box (units of `direction`), `0` when the origin is inside or on a face,
+ * `Infinity` on a miss. A slab test on the box's axes (no 4×4 inverse), far distances padded by
+ * {@link OBB_RAY_FAR_PAD}; rays within float32 rounding of an edge may go either way (docs/obb.md).
+ * Assumes unit orthogonal axes. NaN input, a negative `tMax` or the empty box is a miss.
  * @returns the entry distance in `[0, ray.tMax]`, or `Infinity` on a miss (never NaN)
  */
 export function intersectRay(o: OBBLike, ray: RayLike): number {
@@ -485,18 +459,12 @@ function boundParallelepiped<T extends MutableOBBLike>(
 }
 
 /**
- * The box `o` mapped by the affine 4×4 matrix `m` (column-major, translation in `m[12..14]`),
- * written to `out` (may alias `o`). Returns `out`.
- *
- * The centre is mapped as a point (`M·c + t`: moved, rotated and scaled; three.js's
- * `OBB.applyMatrix4` only adds the translation). The transformed half-axes `w_i = M·(e_i·axis_i)`
- * are turned into a proper rotation by Gram–Schmidt (axis 0 along w0, axis 1 in the w0–w1 plane,
- * axis 2 = axis 0 × axis 1, so det = +1 and a mirror in `m` is folded into the axes: the box is
- * symmetric), and each half extent is the projection of the transformed box onto that axis,
- * `Σ_i e_i·|M·axis_i · axis'_j|`. For a rotation, uniform or axis-aligned scale, or mirror this is the
- * exact image; under shear the image is a parallelepiped and the result is a box that contains it
- * (not the smallest one). A singular `m` gives a flat box with a valid rotation, never NaN.
- * Assumes `m` affine (its last row is ignored) and a non-empty box; the empty box stays empty.
+ * The box `o` mapped by the affine 4×4 matrix `m` (column-major; last row ignored), written to `out`
+ * (may alias `o`). The centre maps as a point; the axes are re-orthonormalized by Gram–Schmidt
+ * (det = +1, a mirror folded into the axes) and the half extents are the transformed box's
+ * projections on them: exact for rotation, scale and mirror, a containing box under shear. A singular
+ * `m` gives a flat box, never NaN; the empty box stays empty (docs/obb.md).
+ * @returns `out`
  */
 export function transform<T extends MutableOBBLike>(out: T, o: OBBLike, m: ReadonlyNumArray): T {
   const r = o.rotation, c = o.center, e = o.halfExtents;
@@ -595,16 +563,11 @@ function storeAtLeast(out: NumArray, i: number, x: number): void {
 
 /**
  * A box containing every point of the packed list `points` (`[x0, y0, z0, x1, …]`; a trailing
- * partial point is ignored), oriented by principal component analysis: the axes are the
- * eigenvectors of the points' covariance (found by Jacobi rotations in double), sorted by
- * decreasing variance, with det(rotation) = +1; the extents are the points' spread along them.
- * Written to `out`, returned.
- *
- * Containment is guaranteed for the stored box: the half extents are measured from the stored
- * (rounded) centre and axes exactly as {@link containsPoint} measures, and rounded up on store, so
- * `containsPoint(out, p)` is true for every input point. No points gives the empty box; one point
- * (or all equal) a box of size 0 there. PCA boxes are not the smallest boxes (Ericson, Real-Time
- * Collision Detection §4.4.3); they are good for elongated point sets. Assumes finite coordinates.
+ * partial point is ignored), oriented by principal component analysis (axes by decreasing variance,
+ * det = +1). `containsPoint(out, p)` is true for every input point (extents rounded up on store). No
+ * points gives the empty box; one point a box of size 0. Assumes finite coordinates.
+ * Ericson, Real-Time Collision Detection §4.4.3 (docs/obb.md).
+ * @returns `out`
  */
 // Principal axes: Gottschalk, Lin & Manocha, "OBBTree" (SIGGRAPH 1996), point-covariance variant.
 export function fromPoints<T extends MutableOBBLike>(out: T, points: ReadonlyNumArray): T {
@@ -688,14 +651,10 @@ function inspectOBB(this: OBB): string {
 
 /**
  * An oriented box stored in one `Float32Array` of 15: centre (3), half extents (3), rotation (9,
- * column-major, columns are the unit axes). `obb.center` and `obb.halfExtents` are {@link Vec3}
- * views of it and `obb.rotation` a {@link Mat3} view. `new OBB(center = (0,0,0), halfExtents =
- * (0,0,0), rotation = identity)` copies its arguments (array-likes or iterables of 3, 3 and 9
- * finite numbers: wrong length → RangeError, non-finite or non-number → TypeError); the rotation is
- * stored as given (not re-orthonormalized). `obb.create()` is the empty box. Methods forward to the
- * free functions above; those that change the box mutate `this` and return it. `toJSON`/`fromJSON`
- * round-trip bit for bit (the empty box's −Infinity and −0 included); Node's `util.inspect` shows
- * `OBB { center: Vec3(…), halfExtents: Vec3(…), rotation: Mat3(…) }`.
+ * column-major, columns are the unit axes). `obb.center` and `obb.halfExtents` are {@link Vec3} views
+ * of it, `obb.rotation` a {@link Mat3} view. `new OBB(center = (0,0,0), halfExtents = (0,0,0),
+ * rotation = identity)` copies its arguments (input rules: docs/conventions.md); the rotation is
+ * stored as given. `obb.create()` is the empty box. Methods forward to the free functions above.
  */
 export class OBB extends /*@__PURE__*/ inspectable<OBB>(inspectOBB) {
   /** The fifteen stored floats: `center.xyz, halfExtents.xyz, rotation[0..8]`. */
@@ -806,6 +765,7 @@ export class OBB extends /*@__PURE__*/ inspectable<OBB>(inspectOBB) {
   }
   /** The point of this box nearest to `p`, written to `out` (a new Vec3 when omitted). */
   closestPoint(p: ReadonlyNumArray): Vec3;
+  /** The point of the box nearest `p`, written to `out`; returns `out`. */
   closestPoint<T extends NumArray>(p: ReadonlyNumArray, out: T): T;
   closestPoint(p: ReadonlyNumArray, out: NumArray = new Vec3()): NumArray {
     return closestPoint(out, this, p);
@@ -816,6 +776,7 @@ export class OBB extends /*@__PURE__*/ inspectable<OBB>(inspectOBB) {
   }
   /** The eight corners, packed into `out` (a new Float32Array(24) when omitted); see {@link corners}. */
   corners(): Float32Array;
+  /** The eight corners, packed into `out`; returns `out`. */
   corners<T extends NumArray>(out: T): T;
   corners(out: NumArray = new Float32Array(24)): NumArray {
     return corners(out, this);

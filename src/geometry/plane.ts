@@ -66,14 +66,12 @@ export function distanceToPoint(p: ReadonlyNumArray, x: ReadonlyNumArray): numbe
 const inv = /*@__PURE__*/ new Float64Array(16);
 
 /**
- * The image of plane `p` under the point transform `m` (4×4 column-major), normalized: a plane is
- * a covector, so it maps by the inverse transpose, `p' ∝ M^-T·p`, and `x` on `p` ⇔ `M·x` on `p'`.
- * For an affine `m` (last row `0 0 0 1`) the normal maps by the cofactor matrix of the upper 3×3
- * (the rule of `vec3.transformNormal`: `cof(A) = det(A)·A^-T`, signed by `det A` so the normal keeps
- * pointing to the image of its side) and `d' = d·|det A| − n'·t` before normalizing; this needs no
- * division and gives no NaN for a singular `A` (the result is then the zero plane or a limit).
- * A projective `m` goes through `mat4.invert`; a singular one gives the zero plane `[0, 0, 0, 0]`.
- * Returns `out`; `out` may alias `p`.
+ * The image of plane `p` under the point transform `m` (4×4 column-major), normalized: `x` on `p` ⇔
+ * `M·x` on the result (the inverse transpose, a plane being a covector). An affine `m` maps the normal
+ * by the cofactor matrix, signed so it keeps pointing to the image of its side, with no division
+ * (no NaN for a singular 3×3); a projective `m` goes through `mat4.invert`, and a singular one gives
+ * the zero plane `[0, 0, 0, 0]`. `out` may alias `p`. Derivation: docs/normals.md.
+ * @returns `out`
  */
 export function transform<T extends NumArray>(out: T, p: ReadonlyNumArray, m: ReadonlyNumArray): T {
   const nx = p[0], ny = p[1], nz = p[2], d = p[3];

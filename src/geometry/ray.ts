@@ -13,15 +13,21 @@ import { Vec3, divideByW } from '../core/vec3.js';
 
 /** A ray: origin point, direction vector (any length) and the largest parameter `tMax` it reaches. */
 export interface RayLike {
+  /** The start point `O`, 3 components. */
   origin: ReadonlyNumArray;
+  /** The direction `D`, 3 components, any length: `t` is in units of it. */
   direction: ReadonlyNumArray;
+  /** The largest `t` the ray reaches (`Infinity` for an unbounded ray). */
   tMax: number;
 }
 
 /** A writable ray (the `out` of the functions here). */
 export interface MutableRayLike {
+  /** The start point `O`, 3 components. */
   origin: NumArray;
+  /** The direction `D`, 3 components, any length. */
   direction: NumArray;
+  /** The largest `t` the ray reaches. */
   tMax: number;
 }
 
@@ -30,17 +36,25 @@ export interface MutableRayLike {
  * through the neighbouring pixel one step right (`rx…`) and one step down (`ry…`) in raster space.
  */
 export interface RayDifferentialLike extends RayLike {
+  /** Origin of the ray one pixel to the right. */
   rxOrigin: ReadonlyNumArray;
+  /** Direction of the ray one pixel to the right. */
   rxDirection: ReadonlyNumArray;
+  /** Origin of the ray one pixel down. */
   ryOrigin: ReadonlyNumArray;
+  /** Direction of the ray one pixel down. */
   ryDirection: ReadonlyNumArray;
 }
 
 /** A writable {@link RayDifferentialLike}. */
 export interface MutableRayDifferentialLike extends MutableRayLike {
+  /** Origin of the ray one pixel to the right. */
   rxOrigin: NumArray;
+  /** Direction of the ray one pixel to the right. */
   rxDirection: NumArray;
+  /** Origin of the ray one pixel down. */
   ryOrigin: NumArray;
+  /** Direction of the ray one pixel down. */
   ryDirection: NumArray;
 }
 
@@ -52,9 +66,13 @@ export interface MutableRayDifferentialLike extends MutableRayLike {
  * in pixels (the aspect ratio is `width / height`).
  */
 export interface PinholeCamera {
+  /** Camera-to-world matrix, column-major 4×4, assumed affine. */
   cameraToWorld: ReadonlyNumArray;
+  /** Full vertical field of view, radians. */
   fovY: number;
+  /** Image width in pixels. */
   width: number;
+  /** Image height in pixels. */
   height: number;
 }
 
@@ -103,15 +121,10 @@ function writePoint(out: NumArray, m: ReadonlyNumArray, x: number, y: number, z:
 }
 
 /**
- * The ray `ray` mapped by the 4×4 matrix `m`, written to `out` (may alias `ray`): the origin as
- * a point `(x, y, z, 1)` with the divide by `w` (as `vec3.transformPoint`, w = 0 included), the
- * direction as a vector `(x, y, z, 0)` (upper 3×3 only; assumes `m` is affine, so the image of a
- * ray is a ray with the same parameter). The direction is NOT renormalized, so a parameter `t`
- * names the same point before and after (`at(transform(r), t) = m·at(r, t)`) and `tMax` is copied
- * unchanged. Returns `out`.
- *
- * @param out the ray written (may be `ray`)
- * @param ray the ray mapped
+ * The ray `ray` mapped by the 4×4 matrix `m`, written to `out` (may alias `ray`): the origin as a
+ * point with the divide by `w` (as `vec3.transformPoint`, w = 0 included), the direction as a vector
+ * (upper 3×3 only; assumes `m` affine). The direction is NOT renormalized, so `t` names the same
+ * point before and after (`at(transform(r), t) = m·at(r, t)`) and `tMax` is copied unchanged.
  * @param m column-major 4×4 matrix, assumed affine for the direction
  * @returns `out`
  */
@@ -129,11 +142,17 @@ export function transform<T extends MutableRayLike>(out: T, ray: RayLike, m: Rea
 
 /** A ray differential whose six vectors are `Float32Array`s of 3 (what {@link createRayDifferential} returns). */
 export interface RayDifferential32 extends MutableRayDifferentialLike {
+  /** The primary ray's origin. */
   origin: Float32Array;
+  /** The primary ray's direction. */
   direction: Float32Array;
+  /** Origin of the ray one pixel to the right. */
   rxOrigin: Float32Array;
+  /** Direction of the ray one pixel to the right. */
   rxDirection: Float32Array;
+  /** Origin of the ray one pixel down. */
   ryOrigin: Float32Array;
+  /** Direction of the ray one pixel down. */
   ryDirection: Float32Array;
 }
 
@@ -161,18 +180,12 @@ function writeDirection(out: NumArray, m: ReadonlyNumArray, x: number, y: number
 }
 
 /**
- * The primary ray of a pinhole `camera` through the raster point `(px + 0.5, py + 0.5)` with its
- * two differentials, written to `out` (pbrt-v4 `PerspectiveCamera::GenerateRayDifferential`).
- *
- * Raster space: x to the right, y DOWN, `(0, 0)` the top-left corner of the image; pixel `(i, j)`
- * covers `[i, i+1] × [j, j+1]` and `(px, py) = (i, j)` gives the ray through its centre (pass
- * fractional values for sub-pixel samples). The image plane at distance 1 spans
- * `±tan(fovY/2)·aspect` in x and `±tan(fovY/2)` in y.
- *
- * All three rays start at the camera's position (`cameraToWorld · (0,0,0,1)`); their directions
- * are unit length in world space: `direction` through the point, `rxDirection` through the same
- * point one pixel to the right (the ray for `px + 1`), `ryDirection` one pixel down (`py + 1`).
- * `tMax = Infinity`. Returns `out`.
+ * The primary ray of a pinhole `camera` through the raster point `(px + 0.5, py + 0.5)` (x right,
+ * y down, `(0, 0)` the image's top-left corner) with its two differentials, written to `out`. All
+ * three rays start at the camera's position with unit world directions: `direction` through the
+ * point, `rxDirection` one pixel right, `ryDirection` one pixel down; `tMax = Infinity`.
+ * pbrt-v4 `PerspectiveCamera::GenerateRayDifferential` (conventions: docs/picking.md).
+ * @returns `out`
  */
 export function generateRayDifferential<T extends MutableRayDifferentialLike>(out: T, camera: PinholeCamera, px: number, py: number): T {
   const m = camera.cameraToWorld;
@@ -238,13 +251,11 @@ export function transformDifferential<T extends MutableRayDifferentialLike>(out:
 }
 
 /**
- * The chapter's ray differentials: `outX` is `ray` with its origin moved by `deltaX` along world
- * +X, `outY` with its origin moved by `deltaY` along world +Y; both keep `ray`'s direction and
- * `tMax`. This is the ORTHOGRAPHIC special case: it is what an orthographic camera aligned with the
- * world axes (looking down −Z) gives for pixel steps of `deltaX` and `deltaY` (note raster y runs
- * down, so one pixel down is `deltaY = −pixelHeight`); a pinhole camera's differentials share the
- * origin and differ in direction instead ({@link generateRayDifferential}). `outX`/`outY` may alias
- * `ray` only if the other one is written first; use distinct objects. Returns `outX`.
+ * The chapter's ray differentials: `outX` is `ray` with its origin moved by `deltaX` along world +X,
+ * `outY` with its origin moved by `deltaY` along world +Y; both keep `ray`'s direction and `tMax`.
+ * The orthographic special case (docs/picking.md); a pinhole camera's differentials differ in
+ * direction ({@link generateRayDifferential}). Use distinct objects for `outX`, `outY` and `ray`.
+ * @returns `outX`
  */
 export function offsetOriginDifferentials<T extends MutableRayLike>(outX: T, outY: MutableRayLike, ray: RayLike, deltaX: number, deltaY: number): T {
   const o = ray.origin, d = ray.direction;
@@ -278,23 +289,11 @@ const FAR_W_ZERO = 2 ** -22;
 const FAR_W_ZERO_DOUBLE = 2 ** -40;
 
 /**
- * The picking ray through the NDC point `(x, y)` (x right, y up, both in [−1, 1]) of a camera whose
- * inverse view-projection matrix is `inverseViewProjection`, written to `out`: `origin` = the point
- * on the near plane, `direction` = the unit vector from it toward the far-plane point, `tMax` = the
- * distance between the two (`Infinity` for an infinite far plane), so `at(out, out.tMax)` is the far
- * point. Works for perspective (finite or infinite far) and orthographic projections in the given
- * depth convention. Both points are unprojected in double and the direction is taken from their
- * homogeneous coordinates (`f·w_n − n·w_f`: no division by the far w), so a far point at infinity —
- * w = 0, or a tiny w of either sign after rounding — is a direction, never NaN and never flipped.
- * The far plane counts as infinite when its w is at most 2^-22 times the magnitude of the matrix's w
- * row (a far plane some 4·10^6 near distances away, which a float32 matrix cannot tell from infinity).
- * A matrix that maps both points to one gives a zero direction and `tMax = 0`.
- * Accuracy: the float32 storage of an inverse perspective matrix, not this function, limits the
- * direction (most with a near plane close to the eye and −1..1 or 0..1 depth); keep the inverse in
- * double, `mat4.invert(new Float64Array(16), viewProjection)` (or use {@link fromCamera}), for a ray
- * as exact as the float32 view and projection allow (measured in docs/accuracy.md).
- * From a pixel `(px, py)` of a `width × height` image (y down): `x = 2(px + 0.5)/width − 1`,
- * `y = 1 − 2(py + 0.5)/height`.
+ * The picking ray through the NDC point `(x, y)` (x right, y up, in [−1, 1]) of a camera whose inverse
+ * view-projection matrix is `inverseViewProjection`: `origin` on the near plane, `direction` the unit
+ * vector toward the far-plane point, `tMax` the distance between them (`Infinity` for an infinite far
+ * plane); perspective or orthographic; never NaN. A matrix mapping both points to one gives a zero
+ * direction and `tMax = 0`. Keep the inverse in double, or use {@link fromCamera} (docs/picking.md).
  * @throws RangeError if `depth` is not `'NO'`, `'ZO'` or `'reverseZ'`.
  * @returns `out`
  */
@@ -354,12 +353,10 @@ const CAMERA_INV = /*@__PURE__*/ new Float64Array(16);
 
 /**
  * The picking ray through the NDC point `(x, y)` of the camera `projection · view`, as {@link fromNDC}
- * gives it, with the product and its inverse taken in double inside (module scratch, no allocation),
- * whatever the matrices' storage (`Mat4`, Float32Array, Float64Array, number[]). The far plane is
- * infinite only when its w is within 2^-40 (not 2^-22) of the w row, so a finite far plane of a
- * float32 projection stays finite. A numerically singular product (`mat4.invert`'s rule) gives `null`.
+ * gives it, with the product and its inverse taken in double inside (no allocation), whatever the
+ * matrices' storage. A finite far plane of a float32 projection stays finite (docs/picking.md).
  * @throws RangeError if `depth` is not `'NO'`, `'ZO'` or `'reverseZ'`.
- * @returns `out`, or `null` (with `out` untouched) when `projection · view` is singular
+ * @returns `out`, or `null` (with `out` untouched) when `projection · view` is numerically singular
  */
 export function fromCamera<T extends MutableRayLike>(out: T, x: number, y: number, view: ReadonlyNumArray, projection: ReadonlyNumArray, depth: DepthConvention = 'NO'): T | null {
   if (depth !== 'NO' && depth !== 'ZO' && depth !== 'reverseZ') {
@@ -378,12 +375,9 @@ function inspectRay(this: Ray): string {
 /**
  * A ray stored in one `Float32Array` of 7: origin (3), direction (3), tMax. `ray.origin` and
  * `ray.direction` are {@link Vec3} views of it; `ray.tMax` reads and writes the 7th float.
- * `new Ray(origin = (0,0,0), direction = (0,0,−1), tMax = Infinity)` copies its arguments
- * (array-likes or iterables of 3 finite numbers: wrong length → RangeError, non-finite or
- * non-number → TypeError; `tMax` a number, NaN → TypeError). The direction is stored as given
- * (not normalized). Methods forward to the free functions above and mutate `this`.
- * `toJSON`/`fromJSON` round-trip bit for bit (`tMax = Infinity` and −0 included); Node's
- * `util.inspect` shows `Ray { origin: Vec3(…), direction: Vec3(…), tMax: … }`.
+ * `new Ray(origin = (0,0,0), direction = (0,0,−1), tMax = Infinity)` copies its arguments (input
+ * rules: docs/conventions.md); the direction is stored as given (not normalized). Methods forward
+ * to the free functions above and mutate `this`; JSON and `util.inspect` as every class.
  */
 export class Ray extends /*@__PURE__*/ inspectable<Ray>(inspectRay) {
   /** The seven stored floats: `origin.xyz, direction.xyz, tMax`. */
@@ -452,6 +446,7 @@ export class Ray extends /*@__PURE__*/ inspectable<Ray>(inspectRay) {
   }
   /** The point at parameter `t`, written to `out` (a new Vec3 when omitted). */
   at(t: number): Vec3;
+  /** `origin + t·direction`, written to `out`; returns `out`. */
   at<T extends NumArray>(t: number, out: T): T;
   at(t: number, out: NumArray = new Vec3()): NumArray {
     return at(out, this, t);

@@ -16,13 +16,17 @@ import { Vec3 } from '../core/vec3.js';
 
 /** A sphere given by its centre and radius. */
 export interface SphereLike {
+  /** The centre point, 3 components. */
   readonly center: ReadonlyNumArray;
+  /** The radius; −Infinity for the empty sphere. */
   readonly radius: number;
 }
 
 /** A writable sphere (the `out` of the functions here). */
 export interface MutableSphereLike {
+  /** The centre point, 3 components. */
   center: NumArray;
+  /** The radius; negative for the empty sphere. */
   radius: number;
 }
 
@@ -367,7 +371,9 @@ export function exactEquals(a: SphereLike, b: SphereLike): boolean {
 
 /** JSON form of a {@link Sphere}. */
 export interface SphereJSON {
+  /** The centre, three numbers (non-finite values and −0 as strings). */
   center: (number | string)[];
+  /** The radius (non-finite values and −0 as strings). */
   radius: number | string;
 }
 
@@ -395,6 +401,7 @@ export class Sphere extends /*@__PURE__*/ inspectable<Sphere>(inspectSphere) {
   /** The centre (a view of `data[0..2]`). */
   readonly center: Vec3;
 
+  /** `new Sphere()` is the empty sphere; `new Sphere(center, radius)` copies both (input rules: docs/conventions.md). TypeError when only one is given. */
   constructor(center?: ReadonlyNumArray | Iterable<number>, radius?: number) {
     super();
     const data = new Float32Array(4);

@@ -8,8 +8,8 @@
  * float32 (or any) inputs, compute in double, write once.
  *
  * Tiers: {@link intersectRay} is watertight; {@link intersectRayMollerTrumbore} is the cheaper
- * classic test, which can let a ray through a shared edge or vertex (bench/triangle.ts measures
- * both, leaks included; the README's tier guide says when each is enough).
+ * classic test, which can let a ray through a shared edge or vertex (the README's tier guide says
+ * when each is enough; docs/bench measures both, leaks included).
  */
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import type { RayLike } from './ray.js';
@@ -18,20 +18,12 @@ import { rayTriangleEdges } from './watertight.js';
 // --- The watertight ray test (src/geometry/watertight.ts) ------------------------------------
 
 /**
- * Where the ray meets triangle `abc`, from either side: the distance `t` along the ray (in units
- * of `ray.direction`'s length) in `[0, ray.tMax]`, or `Infinity` on a miss. On a hit, `outBary`
- * (when given) gets the barycentric weights `[b0, b1, b2]` of `a`, `b`, `c`, each in `[0, 1]`; on a
- * miss it is untouched.
- *
- * Watertight: a ray through a shared edge or vertex of a closed mesh hits at least one of the
- * triangles around it (the edge functions are evaluated in the ray's sheared frame, identically for
- * both triangles of an edge, with their zeros settled by an error-free product). A crossing is a
- * hit iff the exact `t` of the inputs lies in `[0, ray.tMax]`, decided by pbrt-v4's error bound (in
- * units of `t`, whatever the direction's length) and exactly where that is uncertain: an origin on
- * the triangle is a hit at `t = 0` exactly (also for `tMax = 0`), a triangle behind the origin and a
- * negative `tMax` never hit. A ray in the triangle's plane, a degenerate triangle, a zero direction
- * and any NaN miss. Never NaN. Allocates nothing but in the exact decision (docs/triangle.md).
- * Backface culling: {@link intersectRayFrontFace}.
+ * Where the ray meets triangle `abc`, from either side: the distance `t` along the ray (in units of
+ * `ray.direction`'s length) in `[0, ray.tMax]`, or `Infinity` on a miss; on a hit `outBary` (when
+ * given) gets the weights `[b0, b1, b2]` of `a`, `b`, `c`, each in `[0, 1]`. Watertight: a ray through
+ * a shared edge or vertex of a closed mesh hits a triangle around it. A hit iff the exact `t` lies in
+ * `[0, ray.tMax]`; an origin on the triangle hits at `t = 0`. A ray in the plane, a degenerate
+ * triangle, a zero direction and NaN miss; never NaN (docs/triangle.md). Culling: {@link intersectRayFrontFace}.
  * @returns `t` in `[0, ray.tMax]`, or `Infinity`.
  */
 // Woop, Benthin, Wald, "Watertight Ray/Triangle Intersection", JCGT 2(1) 2013 (pbrt-v4 Triangle::Intersect).
@@ -98,17 +90,12 @@ export function area(a: ReadonlyNumArray, b: ReadonlyNumArray, c: ReadonlyNumArr
 
 /**
  * Barycentric weights `[b0, b1, b2]` of `p` (p = b0·a + b1·b + b2·c) for a point in the triangle's
- * plane; a point off the plane gets the weights of its orthogonal projection onto the plane. The
- * weights are not clamped (outside the triangle one is negative) and sum to 1 up to rounding.
- *
- * Robust for slivers: each weight is its own sub-triangle's area ratio, `((q_i × r_i) · n) / (n · n)`
- * with `n = (b − a) × (c − a)` and `q_i, r_i` the other two vertices minus `p`, never `1 − b1 − b2`,
- * so all three have the same small absolute error; for float32 inputs the differences and their
- * products are exact in double, so each cross-product component is rounded once, and the error
- * grows only as the triangle's length over its height (the weights' own conditioning), with no
- * cancellation in `n · n`. Degenerate triangle (`n · n = 0`): the weights of the point of its
- * longest edge nearest `p` (two weights in `[0, 1]`, the third 0); all three vertices equal →
- * `[1, 0, 0]`. Never NaN from finite input. `out` may alias an input.
+ * plane; a point off the plane gets the weights of its orthogonal projection. Not clamped (outside the
+ * triangle one is negative); they sum to 1 up to rounding. Robust for slivers: each weight is its own
+ * sub-triangle's area ratio (docs/triangle.md). Degenerate triangle: the weights of the nearest point
+ * of its longest edge; all three vertices equal → `[1, 0, 0]`. Never NaN from finite input. `out`
+ * may alias an input.
+ * @returns `out`
  */
 export function barycentric<T extends NumArray>(out: T, p: ReadonlyNumArray, a: ReadonlyNumArray, b: ReadonlyNumArray, c: ReadonlyNumArray): T {
   const px = p[0], py = p[1], pz = p[2];
