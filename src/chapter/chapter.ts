@@ -40,13 +40,17 @@ export type QuaternionWXYZ = ReadonlyNumArray;
 
 /** The chapter's ray: an origin point and a direction vector. */
 export interface ChapterRay {
+  /** The start point `[x, y, z]`. */
   origin: ReadonlyNumArray;
+  /** The direction `[x, y, z]` (any length). */
   direction: ReadonlyNumArray;
 }
 
 /** The chapter's axis-aligned box: minimum and maximum corners. */
 export interface ChapterAABB {
+  /** The minimum corner `[x, y, z]`. */
   min: ReadonlyNumArray;
+  /** The maximum corner `[x, y, z]`. */
   max: ReadonlyNumArray;
 }
 
@@ -56,8 +60,11 @@ export interface ChapterAABB {
  * chapter's examples leave the rotation out; a missing one is the identity.
  */
 export interface ChapterOBB {
+  /** The centre `[x, y, z]`. */
   center: ReadonlyNumArray;
+  /** Half the size along each of the box's own axes. */
   halfExtents: ReadonlyNumArray;
+  /** The 3×3 rotation as nested rows (columns are the box's axes); the identity when missing. */
   rotationMatrix?: ReadonlyArray<ReadonlyNumArray>;
 }
 
@@ -134,15 +141,11 @@ export function normalize(v: ReadonlyNumArray): number[] {
 }
 
 /**
- * Chapter §"Coordinate System from a Vector": an orthonormal set `{v1, v2, v3}` from the unit
- * vector `v1`, by the chapter's own method, kept as it is for comparison: `v2 = (−y, x, 0)` when
- * `|x| > 0.001`, else `(0, −z, y)`, normalized; `v3 = v1 × v2`. Composes `vec3.normalize` and
- * `vec3.cross`; `v1` is returned as given (a copy).
- *
- * Assumes `v1` is unit length (as the chapter does); otherwise `v3` is not unit. The method is
- * discontinuous where `|x|` crosses 0.001 and needs a branch and a square root; `vec3.orthonormalBasis`
- * (Duff et al. 2017, branchless, never NaN) is the robust one, and the benchmark compares the two.
- * The zero vector gives `v2 = v3 = [0, 0, 0]`.
+ * Chapter §"Coordinate System from a Vector": an orthonormal set `{v1, v2, v3}` from the unit vector
+ * `v1`, by the chapter's own method, kept for comparison: `v2 = (−y, x, 0)` when `|x| > 0.001`, else
+ * `(0, −z, y)`, normalized; `v3 = v1 × v2`; `v1` is returned as given (a copy). Assumes `v1` unit
+ * (else `v3` is not unit); the zero vector gives `v2 = v3 = [0, 0, 0]`. The robust method is
+ * `vec3.orthonormalBasis` (Duff et al. 2017). Erratum 17, docs/chapter.md.
  */
 export function constructCoordinateSystem(v1: ReadonlyNumArray): { v1: number[]; v2: number[]; v3: number[] } {
   const x = v1[0], y = v1[1], z = v1[2];
@@ -206,13 +209,10 @@ export function pointOnRay(r: ChapterRay, t: number): number[] {
 }
 
 /**
- * Chapter §"Ray Differentials": the chapter's `Ray.createDifferentials(deltaX, deltaY)` as a
- * function — the neighbouring rays `rayX`, `rayY` with origins offset by `deltaX` and `deltaY` and
- * the primary ray's direction. Wraps `ray.offsetOriginDifferentials`.
- *
- * This is an orthographic footprint: the chapter's text asks for offsets along the image plane and
- * perturbed directions, and a pinhole camera's differentials share the origin and differ in
- * direction. `raymath/ray` has the pinhole form; use it for a perspective camera.
+ * Chapter §"Ray Differentials": the chapter's `Ray.createDifferentials(deltaX, deltaY)` as a function,
+ * the neighbouring rays `rayX`, `rayY` with origins offset by `deltaX` and `deltaY` along world X and
+ * Y and the primary ray's direction. Wraps `ray.offsetOriginDifferentials`. An orthographic
+ * footprint; `ray.generateRayDifferential` is the pinhole form. Erratum 5, docs/chapter.md.
  */
 export function createDifferentials(
   r: ChapterRay,
@@ -271,13 +271,10 @@ export function toHomogeneous(point: ReadonlyNumArray, w = 1): number[] {
 }
 
 /**
- * Chapter §"Homogeneous Coordinates": `(x, y, z, w) → (x/w, y/w, z/w)`, continuous in `w`: a tiny
- * `w` gives a far point, and `w = 0` (either sign) the point at infinity in the direction of
- * `(x, y, z)`, each nonzero component ±Infinity with its sign and zero components 0 — the limit of
- * `(x, y, z)/w` as `w → +0`, and `vec3.transformPoint`'s rule. Never NaN for finite input.
- * (Returning `(x, y, z)` unchanged at `w = 0`, as a direction, would jump from a point at 1e300 at
- * `w = 1e-300` to a point at distance |(x, y, z)|.)
- *
+ * Chapter §"Homogeneous Coordinates": `(x, y, z, w) → (x/w, y/w, z/w)`, continuous in `w`: `w = 0`
+ * (either sign) gives the point at infinity in the direction of `(x, y, z)`, each nonzero component
+ * ±Infinity with its sign and zero components 0 (`vec3.transformPoint`'s rule). Never NaN for
+ * finite input.
  * @param h homogeneous coordinates `[x, y, z, w]`
  * @returns the Cartesian point `[x, y, z]`
  */
@@ -393,14 +390,10 @@ export function rotationMatrixAroundAxis(axis: ReadonlyNumArray, angle: number):
 }
 
 /**
- * Chapter §"Look-At Transformation", `lookAt(eye, target, up)`: the view matrix with rows
- * `r, u', −f` and translations `−r·E, −u'·E, f·E` (`f` the unit forward vector, `r = f × up`
- * normalized, `u' = r × f`), as nested rows. Wraps `mat4.lookAt`.
- *
- * Fixes: when `up` is parallel to the view direction the chapter divides `0/0` and returns NaN
- * rows; raymath replaces `up` by the coordinate axis least aligned with the view (looking straight
- * down −Y gets +Z as screen-up). `eye == target` (no view direction; the chapter divides 0/0 again)
- * looks down world −Z. Both rules are `mat4.lookAt`'s; the rows are orthonormal for every finite input.
+ * Chapter §"Look-At Transformation", `lookAt(eye, target, up)`: the view matrix with rows `r, u', −f`
+ * and translations `−r·E, −u'·E, f·E` (`f` the unit forward vector, `r = f × up` normalized,
+ * `u' = r × f`), as nested rows. Wraps `mat4.lookAt`, whose degenerate rules replace the chapter's
+ * NaN rows (`up` parallel to the view, `eye == target`). Erratum 7, docs/chapter.md.
  */
 export function lookAt(eye: ReadonlyNumArray, target: ReadonlyNumArray, up: ReadonlyNumArray): number[][] {
   return toRows(mat4.lookAt(M, eye, target, up));
@@ -506,12 +499,8 @@ export function inverseQuaternion(q: QuaternionWXYZ): number[] {
 
 /**
  * Chapter §"Quaternion Rotation", `rotateVectorByQuaternion(v, q)`: `v' = q · (0, v) · q⁻¹`, `q` as
- * `(w, x, y, z)`. `q` is normalized first (`quat.normalize`), then rotated by `quat.rotateVec3`
- * (`v + 2w(u × v) + 2u × (u × v)`, one cross product pair instead of two quaternion products).
- *
- * The sandwich `q v q⁻¹` rotates by `q/|q|` for any non-zero `q`, and the chapter's own example
- * quaternion `[0.707, 0, 0.707, 0]` is not unit (|q| = 0.99985); the fast form assumes a unit
- * quaternion and would scale and skew `v`, so the normalization keeps the chapter's meaning.
+ * `(w, x, y, z)`, for any non-zero `q`: `q` is normalized first (`quat.normalize`), then rotated by
+ * `quat.rotateVec3`. The chapter's example quaternion is not unit. Erratum 12, docs/chapter.md.
  */
 export function rotateVectorByQuaternion(v: ReadonlyNumArray, q: QuaternionWXYZ): number[] {
   quat.normalize(Q1, fromWXYZ(Q1, q));
@@ -521,11 +510,8 @@ export function rotateVectorByQuaternion(v: ReadonlyNumArray, q: QuaternionWXYZ)
 /**
  * Chapter §"Quaternion Interpolation (Slerp)", `slerp(q1, q2, t)`: the shortest-path spherical
  * interpolation between two rotations, `(w, x, y, z)` in and out, `t` in `[0, 1]`. Both inputs are
- * normalized first (the chapter's example passes a non-unit `q1`), then `quat.slerp` interpolates.
- *
- * Fixes: the chapter's `acos(dot)` and `sqrt(1 − dot²)` lose accuracy as the rotations get close
- * (it switches to normalized lerp at dot > 0.9995, 1e-6 rad off); `quat.slerp` is accurate at every
- * angle. Its result is unit length even when an input was not.
+ * normalized first, then `quat.slerp` interpolates, accurate at every angle; the result is unit.
+ * Errata 14 and 15, docs/chapter.md.
  */
 export function slerp(q1: QuaternionWXYZ, q2: QuaternionWXYZ, t: number): number[] {
   quat.normalize(Q1, fromWXYZ(Q1, q1));
@@ -538,14 +524,9 @@ export function slerp(q1: QuaternionWXYZ, q2: QuaternionWXYZ, t: number): number
 /**
  * Chapter §"Animating Bounding Boxes": a box that contains `box` at every moment while its object's
  * transform moves from `startMatrix` (t = 0) to `endMatrix` (t = 1), both nested rows. Wraps
- * `AnimatedTransform.motionBounds` (translation and scale lerped, rotation slerped).
- *
- * Fixes: the chapter re-boxes the transformed corners at sample times; for a rotating box the union
- * of those boxes misses what the box sweeps between the samples (0.11·r at 45° with only the two
- * keys). The keys must be affine `T · R · S` matrices (a non-affine key throws a RangeError, a
- * shear is dropped; see `AnimatedTransform`). The bound carries a small rounding pad (about 1e-6
- * relative), so for `startMatrix == endMatrix` it contains `applyTransformationToAABB(box, startMatrix)`
- * and exceeds it by no more than that pad.
+ * `AnimatedTransform.motionBounds`. Keys must be affine `T · R · S` (RangeError otherwise; a shear is
+ * dropped). With a rounding pad of 2^-20 relative, so for equal keys it contains
+ * `applyTransformationToAABB(box, startMatrix)` and exceeds it by at most that pad. Erratum 16.
  */
 export function animateAABB(box: ChapterAABB, startMatrix: RowMatrix, endMatrix: RowMatrix): { min: number[]; max: number[] } {
   const motion = new AnimatedTransform(fromRows(M, startMatrix), 0, fromRows(N, endMatrix), 1);

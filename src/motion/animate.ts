@@ -6,8 +6,7 @@
  * Every key is decomposed once, in double, by `mat4.decompose`: `M = T(t) · R(q) · S(s)` with a
  * mirror (det < 0) always carried by `s[0] < 0`. Both keys therefore use the same sign convention,
  * so two mirrored keys interpolate as a proper motion composed with one fixed reflection
- * (`M(u) = T(u)·R(u)·S⁺(u)·diag(−1, 1, 1)`), never through a singular matrix. (pbrt-v3's polar
- * decomposition yields an improper "rotation" for such keys and its quaternion conversion breaks.)
+ * (`M(u) = T(u)·R(u)·S⁺(u)·diag(−1, 1, 1)`), never through a singular matrix (docs/motion-bounds.md).
  * Only a key pair that mixes a mirrored and an unmirrored key passes through `s[0] = 0`, as it must.
  */
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
@@ -58,27 +57,29 @@ function inspectAnimatedTransform(this: AnimatedTransform): string {
 }
 
 /**
- * A transform moving from the key matrix `start` at `startTime` to `end` at `endTime`.
- *
- * Keys are affine 4×4 matrices (column-major, translation in `[12..14]`) of the form `T · R · S`
- * (translation, rotation, axis scale, any signs). A key with shear cannot be represented: its shear
- * is dropped by the decomposition (see `mat4.decompose`), so `interpolate` at that key time returns
- * the unsheared `T · R · S`. The decomposition is kept in double (the `start…`/`end…` fields).
- *
- * The constructor validates: 16 finite numbers per key (RangeError on wrong length, TypeError on a
- * non-number), an affine last row (RangeError), finite times with `endTime ≥ startTime` (TypeError /
- * RangeError). Equal times give a transform fixed at `start`.
+ * A transform moving from the key matrix `start` at `startTime` to `end` at `endTime`. Keys are affine
+ * 4×4 matrices (column-major) of the form `T · R · S` (any signs); a key's shear is dropped by
+ * `mat4.decompose`, so `interpolate` at that key returns the unsheared `T · R · S`. The decomposition
+ * is kept in double (the `start…`/`end…` fields). The constructor validates: 16 finite numbers per key,
+ * an affine last row, finite times with `endTime ≥ startTime` (RangeError / TypeError naming the
+ * argument). Equal times give a transform fixed at `start`.
  */
 export class AnimatedTransform extends /*@__PURE__*/ inspectable<AnimatedTransform>(inspectAnimatedTransform) {
+  /** When the motion starts (finite). */
   readonly startTime: number;
+  /** When the motion ends (finite, ≥ `startTime`). */
   readonly endTime: number;
-  /** Decomposition of the start key: translation, unit quaternion `[x, y, z, w]`, scale (x < 0 for a mirror). Do not modify. */
+  /** Translation of the start key's decomposition `T · R · S`, in double. Do not modify. */
   readonly startTranslation: Float64Array = new Float64Array(3);
+  /** Rotation of the start key, a unit quaternion `[x, y, z, w]` in double. Do not modify. */
   readonly startRotation: Float64Array = new Float64Array(4);
+  /** Scale of the start key, in double; `x < 0` for a mirror. Do not modify. */
   readonly startScale: Float64Array = new Float64Array(3);
-  /** Decomposition of the end key (same conventions). Do not modify. */
+  /** Translation of the end key's decomposition, in double. Do not modify. */
   readonly endTranslation: Float64Array = new Float64Array(3);
+  /** Rotation of the end key, a unit quaternion `[x, y, z, w]` in double. Do not modify. */
   readonly endRotation: Float64Array = new Float64Array(4);
+  /** Scale of the end key, in double; `x < 0` for a mirror. Do not modify. */
   readonly endScale: Float64Array = new Float64Array(3);
   /** False when the two keys decompose identically (or the times are equal): the transform never moves. */
   readonly isAnimated: boolean;
@@ -169,17 +170,12 @@ export class AnimatedTransform extends /*@__PURE__*/ inspectable<AnimatedTransfo
 
   /**
    * An axis-aligned box that contains `box` moved by this transform at every time in
-   * [startTime, endTime], written to `out` (which may alias `box`). Returns `out`.
-   *
-   * GUARANTEED to contain the swept box (proof above `sweep` below) — unlike the union of the boxes
-   * at the two key times, which misses what a rotating box sweeps in between (a square of half side
-   * h turning 45° between keys at 22.5° and 67.5° pokes out of both key boxes by 0.107·h) — and
-   * tight: on every axis its extent is at most 1.1 times the true swept extent, plus a rounding
-   * allowance of about 1e-6 of |translation| + |scaled box|, whenever 1024 steps suffice (only
-   * nearly flat boxes far off the rotation axis can need more; they then get a looser bound that
-   * still contains). Cost: a few sampled boxes per call for ordinary boxes (bench/animate.ts
-   * measures it). A box that only translates and scales gets the exact union of the key
-   * boxes (plus the rounding allowance). An empty box gives the empty box. Assumes a finite box.
+   * [startTime, endTime], written to `out` (may alias `box`). Guaranteed to contain the swept box
+   * (the union of the key boxes does not) and, whenever 1024 steps suffice, at most 1.1 times its
+   * extent per axis plus a rounding pad of 2^-20 of |translation| + |scaled box|. Translation and
+   * scale alone give the key boxes' union plus the pad. The empty box gives the empty box. Assumes a
+   * finite box. Proof and tightness: docs/motion-bounds.md.
+   * @returns `out`
    */
   motionBounds<T extends MutableAABBLike>(out: T, box: AABBLike): T {
     const lo = box.min, hi = box.max;
@@ -237,26 +233,8 @@ export class AnimatedTransform extends /*@__PURE__*/ inspectable<AnimatedTransfo
     }
   }
 
-  /*
-   * Why the result contains the swept box. Let u ∈ [0, 1] be normalized time and p a point of the
-   * box. The motion is x(u) = T(u) + R0·Rot(b, uΦ)·v(u) with v(u) = S(u)·p, where T and S are
-   * affine in u (lerps) and Rot(b, uΦ) is the slerp from the start rotation R0: constant speed
-   * about the fixed unit axis b through the angle Φ ≤ π. On a step [u_i, u_i + h], h = 1/N, the
-   * chord point c(u) between x(u_i) and x(u_i + h) is a convex combination of two points of the
-   * sampled boxes, so it lies in their union; and by the linear-interpolation error theorem,
-   * |x_k(u) − c_k(u)| ≤ (h²/8)·max|x_k''|. The translation adds nothing to x''; with v' = (S1 − S0)p
-   * and K = [b]×, x'' = R0·Rot·(Φ²K²v + 2ΦKv'), which is perpendicular to the world axis a = R0·b
-   * and no longer than Φ²|v⊥| + 2Φ|v'⊥| (⊥: the part perpendicular to b). Hence
-   * |x_k''| ≤ sqrt(1 − a_k²)·(Φ²ρ + 2Φσ), with ρ and σ the largest |v⊥| and |v'⊥| over the box; both
-   * are convex in p and in u, so the box's 8 corners at u ∈ {0, 1} attain them. Padding the union
-   * of the N + 1 sampled boxes by δ_k = sqrt(1 − a_k²)·(Φ²ρ + 2Φσ)/(8N²) on both sides of every axis
-   * therefore contains x(u) for every p and u. With Φ = 0 the motion is affine in u and the two
-   * key boxes alone are exact. The rounding pad (ROUNDING_PAD) covers computing all this in double
-   * and the float32 rounding of an interpolated matrix and of the box transformed by it.
-   * (The bulge of an arc of angle Φ/N is r·(1 − cos(Φ/2N)) ≈ rΦ²/(8N²): δ is that, to first order.)
-   * Tightness: the swept box contains every sampled box, so its extent E satisfies E ≥ the sampled
-   * extent E_N; N doubles until 2δ_k ≤ 0.1·E_N on every axis, giving extent ≤ 1.1·E + rounding pad.
-   */
+  // Contains the swept box: the union of N + 1 sampled boxes padded by the chord error bound
+  // δ_k = sqrt(1 − a_k²)·(Φ²ρ + 2Φσ)/(8N²) on every axis; proof and tightness in docs/motion-bounds.md.
   private sweep<T extends MutableAABBLike>(out: T): T {
     const s0 = this.startScale, s1 = this.endScale, b = this.localAxis, a = this.worldAxis;
     const phi = this.rotationAngle;
