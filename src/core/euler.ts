@@ -12,7 +12,8 @@ export type EulerOrder = 'xyz' | 'xzy' | 'yxz' | 'yzx' | 'zxy' | 'zyx';
  * The RangeError of an Euler order outside the six, naming the function.
  */
 export function eulerOrderError(where: string, order: unknown): RangeError {
-  return new RangeError(`${where}: order must be one of xyz xzy yxz yzx zxy zyx (three.js's 'XYZ' is 'xyz'), got ${typeof order === 'string' ? `'${order}'` : String(order)}`);
+  const got = typeof order === 'string' ? `'${order}'` : String(order);
+  return new RangeError(`${where}: order must be one of xyz xzy yxz yzx zxy zyx (three.js's 'XYZ' is 'xyz'), got ${got}`);
 }
 
 /** Below this cos(middle angle), the Euler extraction (`quat.toEuler`, `mat4.getEuler`) takes the gimbal-lock branch. */

@@ -6,7 +6,10 @@
  * Local names follow `aCR`: `a12` is column 1, row 2, i.e. `a[5]`.
  */
 import type { NumArray, ReadonlyNumArray } from './scalar.js';
-import { EPSILON, Float32Class, SINGULAR_CONDITION, conditionBelow, hadamard3, checkFloat32Numbers, fillMatrixArguments, fromJSONNumbers, toJSONNumbers } from './scalar.js';
+import {
+  EPSILON, Float32Class, SINGULAR_CONDITION, conditionBelow, hadamard3, checkFloat32Numbers, fillMatrixArguments, fromJSONNumbers,
+  toJSONNumbers,
+} from './scalar.js';
 
 export { SINGULAR_CONDITION };
 
@@ -33,7 +36,9 @@ export function fromValues(m00: number, m01: number, m02: number, m10: number, m
 }
 
 /** Sets `out` from 9 values in column-major order. */
-export function set<T extends NumArray>(out: T, m00: number, m01: number, m02: number, m10: number, m11: number, m12: number, m20: number, m21: number, m22: number): T {
+export function set<T extends NumArray>(
+  out: T, m00: number, m01: number, m02: number, m10: number, m11: number, m12: number, m20: number, m21: number, m22: number,
+): T {
   out[0] = m00; out[1] = m01; out[2] = m02;
   out[3] = m10; out[4] = m11; out[5] = m12;
   out[6] = m20; out[7] = m21; out[8] = m22;

@@ -8,7 +8,10 @@
  * Local names follow `aCR`: `a12` is column 1, row 2, i.e. `a[6]`.
  */
 import type { NumArray, ReadonlyNumArray } from './scalar.js';
-import { EPSILON, HADAMARD_3, HADAMARD_4, Float32Class, SINGULAR_CONDITION, conditionBelow, hadamard3, checkFloat32Numbers, fillMatrixArguments, fromJSONNumbers, toJSONNumbers } from './scalar.js';
+import {
+  EPSILON, HADAMARD_3, HADAMARD_4, Float32Class, SINGULAR_CONDITION, conditionBelow, hadamard3, checkFloat32Numbers, fillMatrixArguments,
+  fromJSONNumbers, toJSONNumbers,
+} from './scalar.js';
 import { fromMat3 as quatFromMat3 } from './quat.js';
 import { eulerFromMatrix, eulerOrderError, type EulerOrder } from './euler.js';
 
@@ -676,7 +679,8 @@ function rotationFactor(m: ReadonlyNumArray, sign: number): void {
     const y00 = hg * x00 + hi * k00, y01 = hg * x01 + hi * k10, y02 = hg * x02 + hi * k20;
     const y10 = hg * x10 + hi * k01, y11 = hg * x11 + hi * k11, y12 = hg * x12 + hi * k21;
     const y20 = hg * x20 + hi * k02, y21 = hg * x21 + hi * k12, y22 = hg * x22 + hi * k22;
-    const d = abs(y00 - x00) + abs(y01 - x01) + abs(y02 - x02) + abs(y10 - x10) + abs(y11 - x11) + abs(y12 - x12) + abs(y20 - x20) + abs(y21 - x21) + abs(y22 - x22);
+    const d = abs(y00 - x00) + abs(y01 - x01) + abs(y02 - x02) + abs(y10 - x10) + abs(y11 - x11) + abs(y12 - x12) +
+      abs(y20 - x20) + abs(y21 - x21) + abs(y22 - x22);
     x00 = y00; x01 = y01; x02 = y02; x10 = y10; x11 = y11; x12 = y12; x20 = y20; x21 = y21; x22 = y22;
     if (d < 1e-9) break; // quadratic convergence: the error of the new X is ~d²
     k00 = x11 * x22 - x12 * x21; k01 = x02 * x21 - x01 * x22; k02 = x01 * x12 - x02 * x11;
@@ -946,7 +950,9 @@ export function frustum<T extends NumArray>(out: T, left: number, right: number,
  * `bottom ≠ top`, `0 < near < far`.
  * @returns `out`
  */
-export function frustumZO<T extends NumArray>(out: T, left: number, right: number, bottom: number, top: number, near: number, far: number | null = Infinity): T {
+export function frustumZO<T extends NumArray>(
+  out: T, left: number, right: number, bottom: number, top: number, near: number, far: number | null = Infinity,
+): T {
   const dx = right - left, dy = top - bottom;
   let a: number, b: number;
   if (far === null || far === Infinity) {

@@ -318,7 +318,9 @@ export const HADAMARD_3 = 2 ** -40;
  * keep in sync with src/core/mat4.ts:invertAffine, which writes it out (measured faster there);
  * checked bit for bit by test/stability/mat4.test.ts "invertAffine's linear part is mat3.invert bit for bit".
  */
-export function hadamard3(a00: number, a01: number, a02: number, a10: number, a11: number, a12: number, a20: number, a21: number, a22: number, det: number): boolean {
+export function hadamard3(
+  a00: number, a01: number, a02: number, a10: number, a11: number, a12: number, a20: number, a21: number, a22: number, det: number,
+): boolean {
   const h = (a00 * a00 + a01 * a01 + a02 * a02) * (a10 * a10 + a11 * a11 + a12 * a12) * (a20 * a20 + a21 * a21 + a22 * a22);
   return det * det > HADAMARD_3 * h;
 }

@@ -89,7 +89,9 @@ export function vertexNormals<T extends NumArray>(
 ): T {
   const vertexFloats = positions.length - (positions.length % 3);
   const n = indices.length - (indices.length % 3);
-  if (weighting !== 'angle' && weighting !== 'area') throw new RangeError(`normals.vertexNormals: weighting must be 'angle' or 'area', got ${String(weighting)}`);
+  if (weighting !== 'angle' && weighting !== 'area') {
+    throw new RangeError(`normals.vertexNormals: weighting must be 'angle' or 'area', got ${String(weighting)}`);
+  }
   checkIndices('normals.vertexNormals', indices, n, vertexFloats / 3);
   const acc = accumulatorFor(vertexFloats);
   acc.fill(0, 0, vertexFloats);

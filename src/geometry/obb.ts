@@ -646,7 +646,8 @@ function checkBox(box: unknown, where: string): void {
 /** `OBB { center: Vec3(…), halfExtents: Vec3(…), rotation: Mat3(…) }` in Node's `util.inspect`. */
 function inspectOBB(this: OBB): string {
   const d = this.data;
-  return `OBB { center: ${formatTuple('Vec3', d, 0, 3)}, halfExtents: ${formatTuple('Vec3', d, 3, 3)}, rotation: ${formatMatrix('Mat3', d.subarray(6, 15), 3, 3)} }`;
+  const rotation = formatMatrix('Mat3', d.subarray(6, 15), 3, 3);
+  return `OBB { center: ${formatTuple('Vec3', d, 0, 3)}, halfExtents: ${formatTuple('Vec3', d, 3, 3)}, rotation: ${rotation} }`;
 }
 
 /**

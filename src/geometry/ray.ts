@@ -7,7 +7,10 @@
  */
 import type { DepthConvention } from '../core/mat4.js';
 import { invert, multiply } from '../core/mat4.js';
-import { checkFloat32, checkNumbers, formatNumber, formatTuple, fromJSONNumber, fromJSONNumbers, inspectable, jsonObject, toJSONNumber, toJSONNumbers, type JSONNumber } from '../core/scalar.js';
+import {
+  checkFloat32, checkNumbers, formatNumber, formatTuple, fromJSONNumber, fromJSONNumbers, inspectable, jsonObject, toJSONNumber,
+  toJSONNumbers, type JSONNumber,
+} from '../core/scalar.js';
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import { Vec3, divideByW } from '../core/vec3.js';
 
@@ -303,7 +306,9 @@ export function fromNDC<T extends MutableRayLike>(out: T, x: number, y: number, 
 
 // fromNDC's body, with the far-w threshold as a parameter: 2^-22 for an inverse that may be
 // float32 (fromNDC), FAR_W_ZERO_DOUBLE for the double inverse of fromCamera
-function unprojectRay<T extends MutableRayLike>(out: T, x: number, y: number, inverseViewProjection: ReadonlyNumArray, depth: DepthConvention, farWZero: number): T {
+function unprojectRay<T extends MutableRayLike>(
+  out: T, x: number, y: number, inverseViewProjection: ReadonlyNumArray, depth: DepthConvention, farWZero: number,
+): T {
   let zn: number, zf: number;
   if (depth === 'NO') {
     zn = -1; zf = 1;
@@ -358,7 +363,9 @@ const CAMERA_INV = /*@__PURE__*/ new Float64Array(16);
  * @throws RangeError if `depth` is not `'NO'`, `'ZO'` or `'reverseZ'`.
  * @returns `out`, or `null` (with `out` untouched) when `projection · view` is numerically singular
  */
-export function fromCamera<T extends MutableRayLike>(out: T, x: number, y: number, view: ReadonlyNumArray, projection: ReadonlyNumArray, depth: DepthConvention = 'NO'): T | null {
+export function fromCamera<T extends MutableRayLike>(
+  out: T, x: number, y: number, view: ReadonlyNumArray, projection: ReadonlyNumArray, depth: DepthConvention = 'NO',
+): T | null {
   if (depth !== 'NO' && depth !== 'ZO' && depth !== 'reverseZ') {
     throw new RangeError(`ray.fromCamera: depth must be 'NO', 'ZO' or 'reverseZ', got ${String(depth)}`);
   }

@@ -379,7 +379,9 @@ export interface SphereJSON {
 
 // The packed points of a factory: finite numbers (scalar.checkNumbers), a whole number of points.
 function checkPacked(points: unknown, where: string): ArrayLike<number> {
-  const n = points !== null && typeof points === 'object' && typeof (points as ArrayLike<number>).length === 'number' ? (points as ArrayLike<number>).length : 0;
+  const n = points !== null && typeof points === 'object' && typeof (points as ArrayLike<number>).length === 'number'
+    ? (points as ArrayLike<number>).length
+    : 0;
   if (n % 3 !== 0) throw new RangeError(`${where}: points must hold x, y, z per point (a multiple of 3 numbers), got ${n}`);
   return checkNumbers(points, n, where, 'points');
 }

@@ -104,7 +104,7 @@ export function barycentric<T extends NumArray>(out: T, p: ReadonlyNumArray, a: 
   const vx = cx - ax, vy = cy - ay, vz = cz - az;
   const nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
   const nn = nx * nx + ny * ny + nz * nz;
-  if (!(nn > 0)) return barycentricDegenerate(out, px, py, pz, ax, ay, az, bx, by, bz, cx, cy, cz);
+  if (!(nn > 0)) return barycentricDegenerate(out, p, a, b, c);
   // sub-triangles p b c (weight of a) and p c a (weight of b), p a b (weight of c)
   const pax = ax - px, pay = ay - py, paz = az - pz;
   const pbx = bx - px, pby = by - py, pbz = bz - pz;
@@ -119,7 +119,9 @@ export function barycentric<T extends NumArray>(out: T, p: ReadonlyNumArray, a: 
 }
 
 // barycentric's zero-area case: the nearest point of the longest edge.
-function barycentricDegenerate<T extends NumArray>(out: T, px: number, py: number, pz: number, ax: number, ay: number, az: number, bx: number, by: number, bz: number, cx: number, cy: number, cz: number): T {
+function barycentricDegenerate<T extends NumArray>(out: T, p: ReadonlyNumArray, a: ReadonlyNumArray, b: ReadonlyNumArray, c: ReadonlyNumArray): T {
+  const px = p[0], py = p[1], pz = p[2];
+  const ax = a[0], ay = a[1], az = a[2], bx = b[0], by = b[1], bz = b[2], cx = c[0], cy = c[1], cz = c[2];
   const ab = (bx - ax) ** 2 + (by - ay) ** 2 + (bz - az) ** 2;
   const bc = (cx - bx) ** 2 + (cy - by) ** 2 + (cz - bz) ** 2;
   const ca = (ax - cx) ** 2 + (ay - cy) ** 2 + (az - cz) ** 2;
@@ -174,7 +176,10 @@ function write<T extends NumArray>(out: T, x: number, y: number, z: number): T {
 }
 
 // closestPoint outside the face (and for a zero-area triangle): the nearest point of the three edges.
-function closestPointOnEdges<T extends NumArray>(out: T, px: number, py: number, pz: number, ax: number, ay: number, az: number, bx: number, by: number, bz: number, cx: number, cy: number, cz: number): T {
+// Positional: reading the four arrays again here measured slower (triangle.closestPoint, bench family triangle).
+function closestPointOnEdges<T extends NumArray>(
+  out: T, px: number, py: number, pz: number, ax: number, ay: number, az: number, bx: number, by: number, bz: number, cx: number, cy: number, cz: number,
+): T {
   let best = Infinity, qx = ax, qy = ay, qz = az;
   for (let e = 0; e < 3; e++) {
     const ux = e === 0 ? ax : e === 1 ? bx : cx, uy = e === 0 ? ay : e === 1 ? by : cy, uz = e === 0 ? az : e === 1 ? bz : cz;

@@ -82,7 +82,8 @@ function scaled(x: number): bigint {
  * `t = num / den` (`den = d · n`, n = (q − p) × (r − p); `num = (p − o) · n`, both scaled by the
  * same power of 2): −1 below 0, 0 at 0 exactly, 1 in `(0, tMax]`, 2 beyond `tMax`; 3 when `den = 0`.
  */
-function exactPlace(o: ReadonlyNumArray, d: ReadonlyNumArray, p: ReadonlyNumArray, ia: number, q: ReadonlyNumArray, ib: number, r: ReadonlyNumArray, ic: number, tMax: number): number {
+function exactPlace(ray: RayLike, p: ReadonlyNumArray, ia: number, q: ReadonlyNumArray, ib: number, r: ReadonlyNumArray, ic: number): number {
+  const o = ray.origin, d = ray.direction, tMax = ray.tMax;
   const ox = scaled(o[0]), oy = scaled(o[1]), oz = scaled(o[2]);
   const ax = scaled(p[ia]) - ox, ay = scaled(p[ia + 1]) - oy, az = scaled(p[ia + 2]) - oz;
   const bx = scaled(q[ib]) - ox, by = scaled(q[ib + 1]) - oy, bz = scaled(q[ib + 2]) - oz;
@@ -105,7 +106,9 @@ function exactPlace(o: ReadonlyNumArray, d: ReadonlyNumArray, p: ReadonlyNumArra
  * Certain cases by the error bound and the exact signs of the vertex depths; the rest exactly
  * (BigInt; a cold path, it allocates). Vertices at `p[ia..]`, `q[ib..]`, `r[ic..]`.
  */
-export function settleDistance(t: number, ray: RayLike, p: ReadonlyNumArray, ia: number, q: ReadonlyNumArray, ib: number, r: ReadonlyNumArray, ic: number): number {
+export function settleDistance(
+  t: number, ray: RayLike, p: ReadonlyNumArray, ia: number, q: ReadonlyNumArray, ib: number, r: ReadonlyNumArray, ic: number,
+): number {
   const tMax = ray.tMax;
   // NaN (a NaN input, a zero direction), an overflowing t and a negative tMax miss
   if (!(tMax >= 0) || !(t > -Infinity && t < Infinity)) return Infinity;
@@ -132,10 +135,11 @@ export function settleDistance(t: number, ray: RayLike, p: ReadonlyNumArray, ia:
   if ((!front && t + bound < 0) || t - bound > tMax) return Infinity;
   let finite = true;
   for (let k = 0; k < 3; k++) {
-    if (!(Number.isFinite(o[k]) && Number.isFinite(d[k]) && Number.isFinite(p[ia + k]) && Number.isFinite(q[ib + k]) && Number.isFinite(r[ic + k]))) finite = false;
+    if (!(Number.isFinite(o[k]) && Number.isFinite(d[k]) &&
+      Number.isFinite(p[ia + k]) && Number.isFinite(q[ib + k]) && Number.isFinite(r[ic + k]))) finite = false;
   }
   if (!finite) return t >= 0 && t <= tMax ? t : Infinity;
-  const place = exactPlace(o, d, p, ia, q, ib, r, ic, tMax);
+  const place = exactPlace(ray, p, ia, q, ib, r, ic);
   if (place === 0) return 0;
   if (place !== 1) return Infinity;
   return t > 0 ? (t < tMax ? t : tMax) : 0;
@@ -153,7 +157,9 @@ function max3(a: number, b: number, c: number): number {
 // keep the three in sync (test/geometry/triangle.test.ts checks the fast path against this one).
 // Woop, Benthin, Wald, "Watertight Ray/Triangle Intersection", JCGT 2(1) 2013; t bound of pbrt-v4 §6.8.4.
 /** The whole watertight test (the fast path's fallback): `t` in `[0, ray.tMax]` or `Infinity`. */
-export function intersectRayWith(ray: RayLike, a: ReadonlyNumArray, b: ReadonlyNumArray, c: ReadonlyNumArray, outBary: NumArray | undefined, cull: boolean): number {
+export function intersectRayWith(
+  ray: RayLike, a: ReadonlyNumArray, b: ReadonlyNumArray, c: ReadonlyNumArray, outBary: NumArray | undefined, cull: boolean,
+): number {
   const o = ray.origin, d = ray.direction;
   // the ray's frame: z along the largest direction component, kx, ky cyclic after it
   const kz = dominantAxis(d), kx = kz === 2 ? 0 : kz + 1, ky = kx === 2 ? 0 : kx + 1;
@@ -212,7 +218,9 @@ export function intersectRayWith(ray: RayLike, a: ReadonlyNumArray, b: ReadonlyN
 // Keep in sync with intersectRayWith: same operations in the same order, so the same t and weights
 // bit for bit (test/geometry/triangle.test.ts checks it).
 /** The watertight test's fast path: `triangle.intersectRay` (cull false) and `intersectRayFrontFace` (cull true). */
-export function rayTriangleEdges(ray: RayLike, a: ReadonlyNumArray, b: ReadonlyNumArray, c: ReadonlyNumArray, outBary: NumArray | undefined, cull: boolean): number {
+export function rayTriangleEdges(
+  ray: RayLike, a: ReadonlyNumArray, b: ReadonlyNumArray, c: ReadonlyNumArray, outBary: NumArray | undefined, cull: boolean,
+): number {
   const o = ray.origin, d = ray.direction;
   const kz = dominantAxis(d), kx = (kz + 1) % 3, ky = (kz + 2) % 3;
   const dz = d[kz], sx = -d[kx] / dz, sy = -d[ky] / dz;
@@ -226,8 +234,12 @@ export function rayTriangleEdges(ray: RayLike, a: ReadonlyNumArray, b: ReadonlyN
   return rayTriangleHit(ray, a, b, c, outBary, cull, e0, e1, ax * by - ay * bx, az, bz, cz, dz);
 }
 
-// The rest of the fast path: the sign decision, backface culling, t and the weights.
-function rayTriangleHit(ray: RayLike, a: ReadonlyNumArray, b: ReadonlyNumArray, c: ReadonlyNumArray, outBary: NumArray | undefined, cull: boolean, e0: number, e1: number, e2: number, az: number, bz: number, cz: number, dz: number): number {
+// The rest of the fast path: the sign decision, backface culling, t and the weights. Positional: a scratch
+// record of the seven numbers measured slower (triangle.intersectRay, bench family triangle).
+function rayTriangleHit(
+  ray: RayLike, a: ReadonlyNumArray, b: ReadonlyNumArray, c: ReadonlyNumArray, outBary: NumArray | undefined, cull: boolean,
+  e0: number, e1: number, e2: number, az: number, bz: number, cz: number, dz: number,
+): number {
   if (e0 * e2 < 0 || e1 * e2 < 0) return Infinity;
   // positive products prove one strict sign; a zero (or an underflow) goes to the exact settling
   if (!(e0 * e1 > 0 && e0 * e2 > 0)) return intersectRayWith(ray, a, b, c, outBary, cull);

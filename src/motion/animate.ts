@@ -17,7 +17,10 @@ import { storeAxis } from '../geometry/boxbound.js';
 import { decompose, fromRotationTranslationScale } from '../core/mat4.js';
 import { angle as quatAngle, conjugate, dot as quatDot, multiply as quatMultiply, slerp } from '../core/quat.js';
 import { transformQuat } from '../core/vec3.js';
-import { checkFloat32, checkNumbers, fromJSONNumbers, inspectable, jsonObject, toJSONNumbers, type JSONNumber, fromJSONNumber, toJSONNumber, formatNumber } from '../core/scalar.js';
+import {
+  checkFloat32, checkNumbers, fromJSONNumbers, inspectable, jsonObject, toJSONNumbers, type JSONNumber, fromJSONNumber, toJSONNumber,
+  formatNumber,
+} from '../core/scalar.js';
 
 /**
  * Relative tightness target of {@link AnimatedTransform.motionBounds}: the step count doubles until
@@ -53,7 +56,8 @@ function checkKey(what: string, m: unknown): ArrayLike<number> {
 
 /** `AnimatedTransform { startTime: …, endTime: …, rotationAngle: … }` in Node's `util.inspect`. */
 function inspectAnimatedTransform(this: AnimatedTransform): string {
-  return `AnimatedTransform { startTime: ${formatNumber(this.startTime)}, endTime: ${formatNumber(this.endTime)}, rotationAngle: ${formatNumber(this.rotationAngle)}, isAnimated: ${this.isAnimated} }`;
+  const times = `startTime: ${formatNumber(this.startTime)}, endTime: ${formatNumber(this.endTime)}`;
+  return `AnimatedTransform { ${times}, rotationAngle: ${formatNumber(this.rotationAngle)}, isAnimated: ${this.isAnimated} }`;
 }
 
 /**
@@ -103,8 +107,12 @@ export class AnimatedTransform extends /*@__PURE__*/ inspectable<AnimatedTransfo
     const k0 = checkKey('start', start);
     const k1 = checkKey('end', end);
     for (let i = 0; i < 16; i++) { this.startKey[i] = k0[i]; this.endKey[i] = k1[i]; }
-    if (typeof startTime !== 'number' || !Number.isFinite(startTime)) throw new TypeError(`AnimatedTransform: startTime must be a finite number, got ${String(startTime)}`);
-    if (typeof endTime !== 'number' || !Number.isFinite(endTime)) throw new TypeError(`AnimatedTransform: endTime must be a finite number, got ${String(endTime)}`);
+    if (typeof startTime !== 'number' || !Number.isFinite(startTime)) {
+      throw new TypeError(`AnimatedTransform: startTime must be a finite number, got ${String(startTime)}`);
+    }
+    if (typeof endTime !== 'number' || !Number.isFinite(endTime)) {
+      throw new TypeError(`AnimatedTransform: endTime must be a finite number, got ${String(endTime)}`);
+    }
     checkFloat32(startTime, 'AnimatedTransform', 'startTime');
     checkFloat32(endTime, 'AnimatedTransform', 'endTime');
     if (endTime < startTime) throw new RangeError(`AnimatedTransform: endTime (${endTime}) must not be before startTime (${startTime})`);
@@ -151,7 +159,12 @@ export class AnimatedTransform extends /*@__PURE__*/ inspectable<AnimatedTransfo
 
   /** `{ start: [16 numbers], startTime, end: [16 numbers], endTime }`: the keys as given, −0 as the string `"-0"`. */
   toJSON(): { start: JSONNumber[]; startTime: JSONNumber; end: JSONNumber[]; endTime: JSONNumber } {
-    return { start: toJSONNumbers(this.startKey, 16), startTime: toJSONNumber(this.startTime), end: toJSONNumbers(this.endKey, 16), endTime: toJSONNumber(this.endTime) };
+    return {
+      start: toJSONNumbers(this.startKey, 16),
+      startTime: toJSONNumber(this.startTime),
+      end: toJSONNumbers(this.endKey, 16),
+      endTime: toJSONNumber(this.endTime),
+    };
   }
 
   /**
