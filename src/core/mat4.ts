@@ -660,7 +660,8 @@ function rotationFactor(m: ReadonlyNumArray, sign: number): void {
   let k00 = x11 * x22 - x12 * x21, k01 = x02 * x21 - x01 * x22, k02 = x01 * x12 - x02 * x11;
   let det = x00 * k00 + x10 * k01 + x20 * k02;
   if (!(det > 1e-6)) {
-    dependentFrame(x00, x01, x02, x10, x11, x12, x20, x21, x22, l0, l1, l2);
+    R3[0] = x00; R3[1] = x01; R3[2] = x02; R3[3] = x10; R3[4] = x11; R3[5] = x12; R3[6] = x20; R3[7] = x21; R3[8] = x22;
+    dependentFrame(l0, l1, l2);
     return;
   }
   // Already orthonormal to float32 precision (no shear): the polar factor is X itself to within that defect.
@@ -689,18 +690,15 @@ function rotationFactor(m: ReadonlyNumArray, sign: number): void {
   R3[0] = x00; R3[1] = x01; R3[2] = x02; R3[3] = x10; R3[4] = x11; R3[5] = x12; R3[6] = x20; R3[7] = x21; R3[8] = x22;
 }
 
-// A rotation from unit (or zero) columns that are dependent: longest column first, then the most
-// independent remaining one, then their cross product, placed so the result has det +1.
-function dependentFrame(
-  x00: number, x01: number, x02: number, x10: number, x11: number, x12: number, x20: number, x21: number, x22: number,
-  l0: number, l1: number, l2: number,
-): void {
+// R3 (unit or zero columns that are dependent, lengths l0, l1, l2 before normalizing) made a rotation:
+// longest column first, then the most independent remaining one, then their cross product, placed so
+// the result has det +1.
+function dependentFrame(l0: number, l1: number, l2: number): void {
   const p = l0 >= l1 && l0 >= l2 ? 0 : l1 >= l2 ? 1 : 2;
   if (!(l0 > 0 || l1 > 0 || l2 > 0)) {
     R3[0] = 1; R3[1] = 0; R3[2] = 0; R3[3] = 0; R3[4] = 1; R3[5] = 0; R3[6] = 0; R3[7] = 0; R3[8] = 1;
     return;
   }
-  R3[0] = x00; R3[1] = x01; R3[2] = x02; R3[3] = x10; R3[4] = x11; R3[5] = x12; R3[6] = x20; R3[7] = x21; R3[8] = x22;
   const ex = R3[p * 3], ey = R3[p * 3 + 1], ez = R3[p * 3 + 2];
   // the other two columns, in cyclic order after p
   const q1 = (p + 1) % 3, q2 = (p + 2) % 3;
