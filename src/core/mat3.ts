@@ -141,7 +141,7 @@ export function invert<T extends NumArray>(out: T, a: ReadonlyNumArray): T | nul
   const i10 = k10 * id, i11 = k11 * id, i12 = k12 * id;
   const i20 = k20 * id, i21 = k21 * id, i22 = k22 * id;
   // Hadamard certificate first (the common case), then the power-iteration bound
-  if (!hadamard3(a00, a01, a02, a10, a11, a12, a20, a21, a22, det)) {
+  if (!hadamard3(a, 3, det)) {
     const I = INV3;
     I[0] = i00; I[1] = i01; I[2] = i02; I[3] = i10; I[4] = i11; I[5] = i12; I[6] = i20; I[7] = i21; I[8] = i22;
     if (!conditionBelow(a, 3, I, 3)) return null;

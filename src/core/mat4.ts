@@ -868,7 +868,7 @@ export function normalMatrix<T extends NumArray>(out: T, m: ReadonlyNumArray): T
   let f = det < 0 ? -1 : 1;
   if (det !== 0 && Number.isFinite(det)) {
     const id = 1 / det;
-    if (hadamard3(a00, a01, a02, a10, a11, a12, a20, a21, a22, det)) {
+    if (hadamard3(m, 4, det)) {
       f = id;
     } else {
       // A⁻¹ = Cᵀ / det, column-major

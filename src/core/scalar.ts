@@ -313,14 +313,16 @@ export const HADAMARD_4 = 2 ** -36;
 export const HADAMARD_3 = 2 ** -40;
 
 /**
- * The 3×3 Hadamard certificate (the hot path of the inversions): true when `det² > 2^-40 · Π‖column‖₂²`,
+ * The 3×3 Hadamard certificate (the hot path of the inversions) of the columns of `a` (entry (row r,
+ * column c) at `a[c * stride + r]`), with `det` its determinant: true when `det² > 2^-40 · Π‖column‖₂²`,
  * which proves ρ(|a⁻¹||a|) ≤ 16·Π‖column‖₂/|det| < 2^24. False says nothing: ask {@link conditionBelow}.
  * keep in sync with src/core/mat4.ts:invertAffine, which writes it out (measured faster there);
  * checked bit for bit by test/stability/mat4.test.ts "invertAffine's linear part is mat3.invert bit for bit".
  */
-export function hadamard3(
-  a00: number, a01: number, a02: number, a10: number, a11: number, a12: number, a20: number, a21: number, a22: number, det: number,
-): boolean {
+export function hadamard3(a: ArrayLike<number>, stride: number, det: number): boolean {
+  const a00 = a[0], a01 = a[1], a02 = a[2];
+  const a10 = a[stride], a11 = a[stride + 1], a12 = a[stride + 2];
+  const a20 = a[2 * stride], a21 = a[2 * stride + 1], a22 = a[2 * stride + 2];
   const h = (a00 * a00 + a01 * a01 + a02 * a02) * (a10 * a10 + a11 * a11 + a12 * a12) * (a20 * a20 + a21 * a21 + a22 * a22);
   return det * det > HADAMARD_3 * h;
 }
