@@ -944,8 +944,7 @@ export function frustum<T extends NumArray>(out: T, left: number, right: number,
 /**
  * Off-axis perspective projection with NDC depth 0..1 (WebGPU/Vulkan/D3D): as {@link frustum}, with
  * `z = −near` at depth 0 and `z = −far` at 1; `far = Infinity` (the default) or `null` gives the infinite limit.
- * Same matrix as wgpu-matrix 3.4.2's `mat4.frustum` (which is 0..1). Assumes `left ≠ right`,
- * `bottom ≠ top`, `0 < near < far`.
+ * Assumes `left ≠ right`, `bottom ≠ top`, `0 < near < far`. Peers' equivalents: docs/peers.md.
  * @returns `out`
  */
 export function frustumZO<T extends NumArray>(
