@@ -6,7 +6,10 @@
  * Local names follow `aCR`: `a12` is column 1, row 2, i.e. `a[5]`.
  */
 import type { NumArray, ReadonlyNumArray } from './scalar.js';
-import { EPSILON, Float32Class, SINGULAR_CONDITION, conditionBelow, hadamard3, checkFloat32Numbers, fillMatrixArguments, fromJSONNumbers, toJSONNumbers } from './scalar.js';
+import {
+  EPSILON, Float32Class, SINGULAR_CONDITION, conditionBelow, hadamard3, checkFloat32Numbers, fillMatrixArguments, fromJSONNumbers,
+  toJSONNumbers,
+} from './scalar.js';
 
 export { SINGULAR_CONDITION };
 
@@ -33,7 +36,9 @@ export function fromValues(m00: number, m01: number, m02: number, m10: number, m
 }
 
 /** Sets `out` from 9 values in column-major order. */
-export function set<T extends NumArray>(out: T, m00: number, m01: number, m02: number, m10: number, m11: number, m12: number, m20: number, m21: number, m22: number): T {
+export function set<T extends NumArray>(
+  out: T, m00: number, m01: number, m02: number, m10: number, m11: number, m12: number, m20: number, m21: number, m22: number,
+): T {
   out[0] = m00; out[1] = m01; out[2] = m02;
   out[3] = m10; out[4] = m11; out[5] = m12;
   out[6] = m20; out[7] = m21; out[8] = m22;
@@ -119,12 +124,8 @@ export function cofactor<T extends NumArray>(out: T, a: ReadonlyNumArray): T {
 /**
  * `out = a⁻¹` by cofactors, or `null` (with `out` untouched) when `a` is singular or numerically
  * singular: a zero or non-finite determinant, or a componentwise condition number ρ(|a⁻¹|·|a|)
- * (Bauer–Skeel) of at least {@link SINGULAR_CONDITION} = 2^24 — the same rule as `mat4.invert`.
- * Decided by a Hadamard certificate (|det| / Π‖column‖₂ > 2^-20 proves ρ < 2^24) and otherwise by
- * Collatz–Wielandt bounds along a power iteration (`scalar.conditionBelow`). The rule is invariant
- * under row and column scaling, so `diag(1e-30, 1, 1e30)` inverts, and so does the unit bidiagonal
- * `[1, 0, 0, K, 1, 0, 0, K, 1]` for every K (ρ = 1). (gl-matrix returns `null` only when the
- * determinant is exactly 0.)
+ * (Bauer–Skeel) of at least {@link SINGULAR_CONDITION} = 2^24, the same rule as `mat4.invert`.
+ * Scaling-invariant, so `diag(1e-30, 1, 1e30)` inverts. The rule and how it is decided: docs/inverse.md.
  * @returns `out`, or `null` when `a` is numerically singular
  */
 export function invert<T extends NumArray>(out: T, a: ReadonlyNumArray): T | null {
@@ -140,7 +141,7 @@ export function invert<T extends NumArray>(out: T, a: ReadonlyNumArray): T | nul
   const i10 = k10 * id, i11 = k11 * id, i12 = k12 * id;
   const i20 = k20 * id, i21 = k21 * id, i22 = k22 * id;
   // Hadamard certificate first (the common case), then the power-iteration bound
-  if (!hadamard3(a00, a01, a02, a10, a11, a12, a20, a21, a22, det)) {
+  if (!hadamard3(a, 3, det)) {
     const I = INV3;
     I[0] = i00; I[1] = i01; I[2] = i02; I[3] = i10; I[4] = i11; I[5] = i12; I[6] = i20; I[7] = i21; I[8] = i22;
     if (!conditionBelow(a, 3, I, 3)) return null;
@@ -235,6 +236,7 @@ export function fromMat3x3f<T extends NumArray>(out: T, data: ReadonlyNumArray, 
  * Instance methods forward to the free functions of this module, mutate `this` and return it.
  */
 export class Mat3 extends Float32Class {
+  /** `Float32Array`, so `slice`, `subarray` and `map` return plain typed arrays (docs/conventions.md). */
   static get [Symbol.species](): Float32ArrayConstructor {
     return Float32Array;
   }
@@ -248,6 +250,7 @@ export class Mat3 extends Float32Class {
    * float32 range.
    */
   constructor(...values: number[]);
+  /** `new Mat3(source)`: copies an array-like or iterable of 9 numbers, column-major. */
   constructor(source: ArrayLike<number> | Iterable<number>);
   constructor(...values: unknown[]) {
     super(9);
@@ -294,15 +297,19 @@ export class Mat3 extends Float32Class {
   clone(): Mat3 {
     return copy(new Mat3(), this);
   }
+  /** Sets `this` to the identity. */
   identity(): this {
     return identity(this);
   }
+  /** Copies the 9 values of `a` into `this`. */
   copy(a: ReadonlyNumArray): this {
     return copy(this, a);
   }
+  /** Per element, |this − b| ≤ epsilon · max(1, |this|, |b|) ({@link equals}). NaN equals nothing. */
   equals(b: ReadonlyNumArray, epsilon: number = EPSILON): boolean {
     return equals(this, b, epsilon);
   }
+  /** Element-wise `===` ({@link exactEquals}). */
   exactEquals(b: ReadonlyNumArray): boolean {
     return exactEquals(this, b);
   }
@@ -318,12 +325,15 @@ export class Mat3 extends Float32Class {
   invert(): this | null {
     return invert(this, this);
   }
+  /** `this = thisᵀ`. */
   transpose(): this {
     return transpose(this, this);
   }
+  /** `this = cof(this) = det · this⁻ᵀ`, defined for singular matrices ({@link cofactor}). */
   cofactor(): this {
     return cofactor(this, this);
   }
+  /** The determinant, in double. */
   determinant(): number {
     return determinant(this);
   }

@@ -13,6 +13,7 @@
  */
 export interface NumArray {
   [index: number]: number;
+  /** The element count. */
   readonly length: number;
 }
 
@@ -306,18 +307,22 @@ export function checkCount(where: string, count: number | undefined, available: 
  */
 export const SINGULAR_CONDITION = 16777216;
 
-// Hadamard certificates: with N the column-normalized matrix, ρ(|N⁻¹||N|) ≤ 64/|det N| (4×4) and
-// ≤ 16/|det N| (3×3), so |det N| above 64·2^-24 (16·2^-24) proves the condition is below 2^24. Squared.
+/** The 4×4 Hadamard certificate: `det² / Π‖column‖₂² > 2^-36` proves ρ(|a⁻¹||a|) < 2^24 (docs/inverse.md). */
 export const HADAMARD_4 = 2 ** -36;
+/** The 3×3 Hadamard certificate: `det² / Π‖column‖₂² > 2^-40` proves ρ(|a⁻¹||a|) < 2^24 (docs/inverse.md). */
 export const HADAMARD_3 = 2 ** -40;
 
 /**
- * The 3×3 Hadamard certificate (the hot path of the inversions): true when `det² > 2^-40 · Π‖column‖₂²`,
+ * The 3×3 Hadamard certificate (the hot path of the inversions) of the columns of `a` (entry (row r,
+ * column c) at `a[c * stride + r]`), with `det` its determinant: true when `det² > 2^-40 · Π‖column‖₂²`,
  * which proves ρ(|a⁻¹||a|) ≤ 16·Π‖column‖₂/|det| < 2^24. False says nothing: ask {@link conditionBelow}.
  * keep in sync with src/core/mat4.ts:invertAffine, which writes it out (measured faster there);
  * checked bit for bit by test/stability/mat4.test.ts "invertAffine's linear part is mat3.invert bit for bit".
  */
-export function hadamard3(a00: number, a01: number, a02: number, a10: number, a11: number, a12: number, a20: number, a21: number, a22: number, det: number): boolean {
+export function hadamard3(a: ArrayLike<number>, stride: number, det: number): boolean {
+  const a00 = a[0], a01 = a[1], a02 = a[2];
+  const a10 = a[stride], a11 = a[stride + 1], a12 = a[stride + 2];
+  const a20 = a[2 * stride], a21 = a[2 * stride + 1], a22 = a[2 * stride + 2];
   const h = (a00 * a00 + a01 * a01 + a02 * a02) * (a10 * a10 + a11 * a11 + a12 * a12) * (a20 * a20 + a21 * a21 + a22 * a22);
   return det * det > HADAMARD_3 * h;
 }
@@ -331,16 +336,9 @@ const CONDITION_X = /*@__PURE__*/ new Float64Array(4);
 /**
  * Whether ρ(|inv|·|a|) < {@link SINGULAR_CONDITION}, for an `n`×`n` matrix `a` (n = 3 or 4; entry
  * (row r, column c) at `a[c * stride + r]`) and its inverse `inv` (column-major, `inv[c * n + r]`).
- * The cold path of the inversions, after the Hadamard certificate failed.
- *
- * Power iteration on the non-negative B = |inv|·|a| from x = 1/‖column‖₁ (the scaling-invariant
- * start), with the Collatz–Wielandt bounds on ρ(B) (Horn & Johnson, Matrix Analysis, §8.1): for
- * v_k = B^k x, min over v_{k−1} > 0 of (v_k / v_{k−1}) ≤ ρ ≤ max of it (when v_{k−1} > 0), and
- * ρ^k ≤ max(v_k / x). True as soon as an upper bound is below the limit, false as soon as a
- * lower bound reaches it; after 64 steps (only when ρ lies within a small factor of the limit) by the
- * geometric mean of the best bounds. So a matrix with ρ ≥ 2^24 is never accepted, and one with ρ
- * below it is refused only inside that band — and not at all when B is triangular or has one
- * dominant eigenvalue. Rounding of B in double is far below the band.
+ * The cold path of the inversions, after the Hadamard certificate failed: Collatz–Wielandt bounds
+ * along a power iteration on |inv|·|a|. Never accepts ρ ≥ 2^24; may refuse ρ just below it.
+ * Horn & Johnson, Matrix Analysis, §8.1 (docs/inverse.md).
  */
 export function conditionBelow(a: ArrayLike<number>, stride: number, inv: ArrayLike<number>, n: number): boolean {
   const L = SINGULAR_CONDITION;

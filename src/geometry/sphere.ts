@@ -16,13 +16,17 @@ import { Vec3 } from '../core/vec3.js';
 
 /** A sphere given by its centre and radius. */
 export interface SphereLike {
+  /** The centre point, 3 components. */
   readonly center: ReadonlyNumArray;
+  /** The radius; −Infinity for the empty sphere. */
   readonly radius: number;
 }
 
 /** A writable sphere (the `out` of the functions here). */
 export interface MutableSphereLike {
+  /** The centre point, 3 components. */
   center: NumArray;
+  /** The radius; negative for the empty sphere. */
   radius: number;
 }
 
@@ -367,13 +371,17 @@ export function exactEquals(a: SphereLike, b: SphereLike): boolean {
 
 /** JSON form of a {@link Sphere}. */
 export interface SphereJSON {
+  /** The centre, three numbers (non-finite values and −0 as strings). */
   center: (number | string)[];
+  /** The radius (non-finite values and −0 as strings). */
   radius: number | string;
 }
 
 // The packed points of a factory: finite numbers (scalar.checkNumbers), a whole number of points.
 function checkPacked(points: unknown, where: string): ArrayLike<number> {
-  const n = points !== null && typeof points === 'object' && typeof (points as ArrayLike<number>).length === 'number' ? (points as ArrayLike<number>).length : 0;
+  const n = points !== null && typeof points === 'object' && typeof (points as ArrayLike<number>).length === 'number'
+    ? (points as ArrayLike<number>).length
+    : 0;
   if (n % 3 !== 0) throw new RangeError(`${where}: points must hold x, y, z per point (a multiple of 3 numbers), got ${n}`);
   return checkNumbers(points, n, where, 'points');
 }
@@ -395,6 +403,7 @@ export class Sphere extends /*@__PURE__*/ inspectable<Sphere>(inspectSphere) {
   /** The centre (a view of `data[0..2]`). */
   readonly center: Vec3;
 
+  /** `new Sphere()` is the empty sphere; `new Sphere(center, radius)` copies both (input rules: docs/conventions.md). TypeError when only one is given. */
   constructor(center?: ReadonlyNumArray | Iterable<number>, radius?: number) {
     super();
     const data = new Float32Array(4);
