@@ -30,7 +30,7 @@
  * its boxes'), so boxes come out in nondecreasing `tEnter`.
  */
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
-import { checkCount } from '../core/scalar.js';
+import { checkCount } from '../core/validate.js';
 import type { RayLike } from '../geometry/ray.js';
 import type { FrustumLike } from '../geometry/frustum.js';
 import { intersectsAABB } from '../geometry/frustum.js';

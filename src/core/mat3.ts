@@ -6,10 +6,10 @@
  * Local names follow `aCR`: `a12` is column 1, row 2, i.e. `a[5]`.
  */
 import type { NumArray, ReadonlyNumArray } from './scalar.js';
-import {
-  EPSILON, Float32Class, SINGULAR_CONDITION, conditionBelow, hadamard3, checkFloat32Numbers, fillMatrixArguments, fromJSONNumbers,
-  toJSONNumbers,
-} from './scalar.js';
+import { EPSILON } from './scalar.js';
+import { checkFloat32Numbers, fillMatrixArguments } from './validate.js';
+import { Float32Class, fromJSONNumbers, toJSONNumbers } from './serialize.js';
+import { SINGULAR_CONDITION, conditionBelow, hadamard3 } from './condition.js';
 
 export { SINGULAR_CONDITION };
 

@@ -8,10 +8,10 @@
  * Local names follow `aCR`: `a12` is column 1, row 2, i.e. `a[6]`.
  */
 import type { NumArray, ReadonlyNumArray } from './scalar.js';
-import {
-  EPSILON, HADAMARD_3, HADAMARD_4, Float32Class, SINGULAR_CONDITION, conditionBelow, hadamard3, checkFloat32Numbers, fillMatrixArguments,
-  fromJSONNumbers, toJSONNumbers,
-} from './scalar.js';
+import { EPSILON } from './scalar.js';
+import { checkFloat32Numbers, fillMatrixArguments } from './validate.js';
+import { Float32Class, fromJSONNumbers, toJSONNumbers } from './serialize.js';
+import { HADAMARD_3, HADAMARD_4, SINGULAR_CONDITION, conditionBelow, hadamard3 } from './condition.js';
 import { fromMat3 as quatFromMat3 } from './quat.js';
 import { eulerFromMatrix, eulerOrderError, type EulerOrder } from './euler.js';
 
@@ -324,7 +324,7 @@ export function invertAffine<T extends NumArray>(out: T, a: ReadonlyNumArray): T
   const i10 = k10 * id, i11 = k11 * id, i12 = k12 * id;
   const i20 = k20 * id, i21 = k21 * id, i22 = k22 * id;
 
-  // scalar.hadamard3 written out, a hot path: keep in sync with src/core/scalar.ts:hadamard3; checked
+  // condition.hadamard3 written out, a hot path: keep in sync with src/core/condition.ts:hadamard3; checked
   // bit for bit by test/stability/mat4.test.ts "invertAffine's linear part is mat3.invert bit for bit"
   const h = (a00 * a00 + a01 * a01 + a02 * a02) * (a10 * a10 + a11 * a11 + a12 * a12) * (a20 * a20 + a21 * a21 + a22 * a22);
   if (!(det * det > HADAMARD_3 * h)) {

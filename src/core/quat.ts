@@ -9,7 +9,9 @@
  * A unit quaternion `q = (sin(θ/2)·n, cos(θ/2))` is the rotation by θ about the unit axis n;
  * `q` and `−q` are the same rotation. Functions that assume unit input say so.
  */
-import { EPSILON, Float32Class, checkFloat32, checkFloat32Numbers, fromJSONNumbers, toJSONNumbers } from './scalar.js';
+import { EPSILON } from './scalar.js';
+import { checkFloat32, checkFloat32Numbers } from './validate.js';
+import { Float32Class, fromJSONNumbers, toJSONNumbers } from './serialize.js';
 import { Vec3, transformQuat } from './vec3.js';
 import * as vec4 from './vec4.js';
 import type { NumArray, ReadonlyNumArray } from './scalar.js';

@@ -15,7 +15,9 @@
  * Free functions come first (gl-matrix style: output first, returned); the {@link Vec3} class
  * at the end forwards to them.
  */
-import { EPSILON, Float32Class, checkFloat32, checkFloat32Numbers, fromJSONNumbers, toJSONNumbers } from './scalar.js';
+import { EPSILON } from './scalar.js';
+import { checkFloat32, checkFloat32Numbers } from './validate.js';
+import { Float32Class, fromJSONNumbers, toJSONNumbers } from './serialize.js';
 import type { NumArray, ReadonlyNumArray } from './scalar.js';
 
 /** A new zero vector `[0, 0, 0]` (a plain `Float32Array`). */

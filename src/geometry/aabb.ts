@@ -7,7 +7,8 @@
  * objects work; the {@link AABB} class (last in this file) holds one `Float32Array` of 6.
  */
 import { AFFINE_SUM_ERROR, BOX_IN, F32_STEP, FLOAT32_TINY, boundAffineTight, boundCorners, boundUnbounded } from './boxbound.js';
-import { checkFloat32, checkNumbers, formatTuple, fromJSONNumbers, inspectable, jsonObject, toJSONNumbers, type JSONNumber } from '../core/scalar.js';
+import { checkFloat32, checkNumbers } from '../core/validate.js';
+import { formatTuple, fromJSONNumbers, inspectable, jsonObject, toJSONNumbers, type JSONNumber } from '../core/serialize.js';
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import type { RayLike } from './ray.js';
 import { Vec3 } from '../core/vec3.js';

@@ -22,7 +22,8 @@
  * (last in this file) holds one `Float32Array(24)`.
  */
 import type { DepthConvention } from '../core/mat4.js';
-import { checkNumbers, fromJSONNumber, inspectable, toJSONNumbers } from '../core/scalar.js';
+import { checkNumbers } from '../core/validate.js';
+import { fromJSONNumber, inspectable, toJSONNumbers } from '../core/serialize.js';
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import type { AABBLike } from './aabb.js';
 import type { OBBLike } from './obb.js';

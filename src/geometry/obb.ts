@@ -13,7 +13,8 @@
  * nothing, is missed by every ray, and its {@link corners} (it has none) are all written as its
  * centre, never NaN.
  */
-import { checkNumbers, formatMatrix, formatTuple, fromJSONNumbers, inspectable, jsonObject, toJSONNumbers, type JSONNumber } from '../core/scalar.js';
+import { checkNumbers } from '../core/validate.js';
+import { formatMatrix, formatTuple, fromJSONNumbers, inspectable, jsonObject, toJSONNumbers, type JSONNumber } from '../core/serialize.js';
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import type { AABBLike } from './aabb.js';
 import type { RayLike } from './ray.js';

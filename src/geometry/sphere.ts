@@ -7,7 +7,9 @@
  * measured from the stored centre and rounded up). Free functions take structural types
  * ({@link SphereLike}); the {@link Sphere} class (last in this file) holds one `Float32Array(4)`.
  */
-import { checkFloat32, checkNumbers, float32Up, fromJSONNumber, inspectable, toJSONNumber } from '../core/scalar.js';
+import { float32Up } from '../core/scalar.js';
+import { checkFloat32, checkNumbers } from '../core/validate.js';
+import { fromJSONNumber, inspectable, toJSONNumber } from '../core/serialize.js';
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import type { RayLike } from './ray.js';
 import type { AABBLike } from './aabb.js';
@@ -377,7 +379,7 @@ export interface SphereJSON {
   radius: number | string;
 }
 
-// The packed points of a factory: finite numbers (scalar.checkNumbers), a whole number of points.
+// The packed points of a factory: finite numbers (validate.checkNumbers), a whole number of points.
 function checkPacked(points: unknown, where: string): ArrayLike<number> {
   const n = points !== null && typeof points === 'object' && typeof (points as ArrayLike<number>).length === 'number'
     ? (points as ArrayLike<number>).length

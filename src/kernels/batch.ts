@@ -8,11 +8,11 @@
  * Counts: every function takes an optional `count` (number of elements); by default it is the
  * number of whole elements every array of the call holds (the least of `floor(length / stride)`
  * over the input and the output, stride 3 for points, 6 for boxes, 1 for distances). A `count`
- * that is not an integer in `[0, that number]` is a `RangeError` (`scalar.checkCount`, once per
+ * that is not an integer in `[0, that number]` is a `RangeError` (`validate.checkCount`, once per
  * call), so no kernel reads or writes past an array. `out` may be the input array itself
  * (in-place), but not a different, overlapping view of it. Matrices are 4×4 column-major, translation in `m[12..14]`.
  */
-import { checkCount } from '../core/scalar.js';
+import { checkCount } from '../core/validate.js';
 import { available } from './count.js';
 import { divideByW } from '../core/vec3.js';
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
@@ -361,7 +361,7 @@ export function intersectRayTriangles(outHit: NumArray, ray: RayLike, positions:
  * box `i` is kept (it may meet the frustum), `0` when it is provably outside; returns how many are
  * kept. Box for box the answer of `frustum.intersectsAABB` (the conservative p-vertex test, same
  * arithmetic, bit for bit): each plane's nearest-corner offsets are chosen once per call. `count`
- * (boxes) defaults to the most that `boxes` and `outMask` both hold; checked by `scalar.checkCount`.
+ * (boxes) defaults to the most that `boxes` and `outMask` both hold; checked by `validate.checkCount`.
  */
 export function cullBoxes(outMask: Uint8Array, frustum: FrustumLike, boxes: ReadonlyNumArray, count?: number): number {
   // the limit is not count.ts's (one mask byte per box): keep in sync with src/kernels/simd.ts:cullBoxes;
@@ -427,7 +427,7 @@ export function cullBoxes(outMask: Uint8Array, frustum: FrustumLike, boxes: Read
  * Packed double points `[x0, y0, z0, x1, …]` split into float32 pairs, point for point exactly
  * `vec3.splitHighLow`: `high = fround(p)`, `low = fround(p − high)` (low = 0 where high is not
  * finite), so a shader's `high + low` is `p` to about 2^-48 relative. `count` (points) defaults to
- * the most that `points`, `outHigh` and `outLow` all hold; checked by `scalar.checkCount`.
+ * the most that `points`, `outHigh` and `outLow` all hold; checked by `validate.checkCount`.
  * @returns `outHigh`
  */
 export function splitHighLow<T extends NumArray>(outHigh: T, outLow: NumArray, points: ReadonlyNumArray, count?: number): T {

@@ -5,7 +5,7 @@
 
 /**
  * Whole elements of `stride` numbers that both arrays hold: `min(floor(inLength / stride),
- * floor(outLength / stride))`, the `available` that `scalar.checkCount` checks a `count` against.
+ * floor(outLength / stride))`, the `available` that `validate.checkCount` checks a `count` against.
  */
 export function available(inLength: number, outLength: number, stride: number): number {
   const a = Math.floor(inLength / stride), b = Math.floor(outLength / stride);

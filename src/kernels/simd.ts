@@ -20,7 +20,7 @@
  * integer in `[0, that]` (`RangeError`).
  */
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
-import { checkCount } from '../core/scalar.js';
+import { checkCount } from '../core/validate.js';
 import { available } from './count.js';
 import type { RayLike } from '../geometry/ray.js';
 import { RAY_FAR_PAD } from '../geometry/aabb.js';

@@ -17,10 +17,8 @@ import { storeAxis } from '../geometry/boxbound.js';
 import { decompose, fromRotationTranslationScale } from '../core/mat4.js';
 import { angle as quatAngle, conjugate, dot as quatDot, multiply as quatMultiply, slerp } from '../core/quat.js';
 import { transformQuat } from '../core/vec3.js';
-import {
-  checkFloat32, checkNumbers, fromJSONNumbers, inspectable, jsonObject, toJSONNumbers, type JSONNumber, fromJSONNumber, toJSONNumber,
-  formatNumber,
-} from '../core/scalar.js';
+import { checkFloat32, checkNumbers } from '../core/validate.js';
+import { fromJSONNumbers, inspectable, jsonObject, toJSONNumbers, type JSONNumber, fromJSONNumber, toJSONNumber, formatNumber } from '../core/serialize.js';
 
 /**
  * Relative tightness target of {@link AnimatedTransform.motionBounds}: the step count doubles until
@@ -47,7 +45,7 @@ const BOX_R = /*@__PURE__*/ new Float64Array(9);
 // running union of the sampled boxes: min x, y, z, max x, y, z
 const UNION = /*@__PURE__*/ new Float64Array(6);
 
-/** Validates a key: 16 finite numbers (scalar.checkNumbers) with an affine last row (RangeError). Returns the validated copy. */
+/** Validates a key: 16 finite numbers (validate.checkNumbers) with an affine last row (RangeError). Returns the validated copy. */
 function checkKey(what: string, m: unknown): ArrayLike<number> {
   const k = checkNumbers(m, 16, 'AnimatedTransform', what);
   if (k[3] !== 0 || k[7] !== 0 || k[11] !== 0 || k[15] !== 1) throw new RangeError(`AnimatedTransform: ${what} must be affine (last row 0, 0, 0, 1)`);

@@ -9,7 +9,7 @@ import { describe, expect, it } from 'vitest';
 import { Mat3 } from '../../src/core/mat3.js';
 import { Mat4 } from '../../src/core/mat4.js';
 import { Quat } from '../../src/core/quat.js';
-import { formatNumber } from '../../src/core/scalar.js';
+import { formatNumber } from '../../src/core/serialize.js';
 import { Vec3 } from '../../src/core/vec3.js';
 
 const seq = (n: number, f: (i: number) => number = (i) => i + 1) => Array.from({ length: n }, (_, i) => f(i));

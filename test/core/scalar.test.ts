@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { approxEquals, checkNumbers, float32Up, toDegrees, toRadians } from '../../src/core/scalar.js';
+import { approxEquals, float32Up, toDegrees, toRadians } from '../../src/core/scalar.js';
+import { checkNumbers } from '../../src/core/validate.js';
 import { Rng } from '../../oracle/rng.js';
 
 describe('scalar', () => {

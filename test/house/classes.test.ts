@@ -1,7 +1,7 @@
 /**
  * The class contract, run over every class that src/modules.json lists (a class without an entry
  * in CONTRACTS fails here): constructors copy iterables (a Set, a generator) exactly, refuse NaN
- * (TypeError) and a finite value beyond float32 (RangeError: the one rule of scalar.checkFloat32),
+ * (TypeError) and a finite value beyond float32 (RangeError: the one rule of validate.checkFloat32),
  * toJSON/fromJSON round-trip bit for bit (±Infinity and −0 included), clone is an equal copy, and
  * util.inspect prints named parts. The messages and per-class details are in test/core/classes.test.ts
  * and test/geometry/classes.test.ts.

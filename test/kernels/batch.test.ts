@@ -260,7 +260,7 @@ describe('batch.cullBoxes', () => {
   });
 });
 
-describe('batch counts (scalar.checkCount, once per call)', () => {
+describe('batch counts (validate.checkCount, once per call)', () => {
   const m = Float32Array.of(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1);
   const ray = { origin: [0, 0, 5], direction: [0, 0, -1], tMax: Infinity };
   const oneBox = Float32Array.of(-1, -1, -1, 1, 1, 1);
