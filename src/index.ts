@@ -22,6 +22,7 @@ export { AnimatedTransform } from './motion/animate.js';
 export { MeshBVH, BoxBVH } from './accel/bvh.js';
 
 export type { NumArray, ReadonlyNumArray } from './core/scalar.js';
+export type { JSONNumber } from './core/serialize.js';
 export type { DepthConvention } from './core/mat4.js';
 export type { EulerOrder } from './core/quat.js';
 export type { NormalWeighting } from './geometry/meshnormals.js';

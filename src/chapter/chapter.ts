@@ -54,6 +54,22 @@ export interface ChapterAABB {
   max: ReadonlyNumArray;
 }
 
+/** A ray the chapter's functions return: new plain arrays (a type alias, so it reads as a plain record). */
+export type ChapterRayResult = {
+  /** The start point `[x, y, z]`. */
+  origin: number[];
+  /** The direction `[x, y, z]`. */
+  direction: number[];
+};
+
+/** A box the chapter's functions return: new plain arrays. */
+export type ChapterAABBResult = {
+  /** The minimum corner `[x, y, z]`. */
+  min: number[];
+  /** The maximum corner `[x, y, z]`. */
+  max: number[];
+};
+
 /**
  * The chapter's oriented box: centre, half-extents along the box's own axes, and a 3×3 rotation
  * matrix as nested rows (`world = R · local`, so the box's axes are the columns of `R`). The
@@ -147,7 +163,14 @@ export function normalize(v: ReadonlyNumArray): number[] {
  * (else `v3` is not unit); the zero vector gives `v2 = v3 = [0, 0, 0]`. The robust method is
  * `vec3.orthonormalBasis` (Duff et al. 2017). Erratum 17, docs/chapter.md.
  */
-export function constructCoordinateSystem(v1: ReadonlyNumArray): { v1: number[]; v2: number[]; v3: number[] } {
+export function constructCoordinateSystem(v1: ReadonlyNumArray): {
+  /** `v1` normalized. */
+  v1: number[];
+  /** A unit vector perpendicular to `v1`. */
+  v2: number[];
+  /** `v1 × v2`. */
+  v3: number[];
+} {
   const x = v1[0], y = v1[1], z = v1[2];
   const v2 = Math.abs(x) > 0.001 ? [-y, x, 0] : [0, -z, y];
   vec3.normalize(v2, v2);
@@ -218,7 +241,12 @@ export function createDifferentials(
   r: ChapterRay,
   deltaX: number,
   deltaY: number,
-): { rayX: { origin: number[]; direction: number[] }; rayY: { origin: number[]; direction: number[] } } {
+): {
+  /** The ray one step along x. */
+  rayX: ChapterRayResult;
+  /** The ray one step along y. */
+  rayY: ChapterRayResult;
+} {
   const rayX = { origin: vec(), direction: vec(), tMax: Infinity };
   const rayY = { origin: vec(), direction: vec(), tMax: Infinity };
   ray.offsetOriginDifferentials(rayX, rayY, { origin: r.origin, direction: r.direction, tMax: Infinity }, deltaX, deltaY);
@@ -438,7 +466,7 @@ export function applyTransformationToNormal(normal: ReadonlyNumArray, matrix: Ro
  * Wraps `ray.transform`; `matrix` is nested rows. The direction is not renormalized, so `t`
  * keeps its meaning across the transform.
  */
-export function applyTransformationToRay(r: ChapterRay, matrix: RowMatrix): { origin: number[]; direction: number[] } {
+export function applyTransformationToRay(r: ChapterRay, matrix: RowMatrix): ChapterRayResult {
   const out = { origin: vec(), direction: vec(), tMax: Infinity };
   ray.transform(out, { origin: r.origin, direction: r.direction, tMax: Infinity }, fromRows(M, matrix));
   return { origin: out.origin, direction: out.direction };
@@ -451,7 +479,7 @@ export function applyTransformationToRay(r: ChapterRay, matrix: RowMatrix): { or
  * ones the 8 corners divided by w (the chapter's `applyTransformationToPoint` forgets the division).
  * An empty box stays empty.
  */
-export function applyTransformationToAABB(box: ChapterAABB, matrix: RowMatrix): { min: number[]; max: number[] } {
+export function applyTransformationToAABB(box: ChapterAABB, matrix: RowMatrix): ChapterAABBResult {
   const out = { min: vec(), max: vec() };
   return aabb.transform(out, box, fromRows(M, matrix));
 }
@@ -528,7 +556,7 @@ export function slerp(q1: QuaternionWXYZ, q2: QuaternionWXYZ, t: number): number
  * dropped). With a rounding pad of 2^-20 relative, so for equal keys it contains
  * `applyTransformationToAABB(box, startMatrix)` and exceeds it by at most that pad. Erratum 16.
  */
-export function animateAABB(box: ChapterAABB, startMatrix: RowMatrix, endMatrix: RowMatrix): { min: number[]; max: number[] } {
+export function animateAABB(box: ChapterAABB, startMatrix: RowMatrix, endMatrix: RowMatrix): ChapterAABBResult {
   const motion = new AnimatedTransform(fromRows(M, startMatrix), 0, fromRows(N, endMatrix), 1);
   return motion.motionBounds({ min: vec(), max: vec() }, box);
 }

@@ -516,15 +516,19 @@ export class Quat extends Float32Class {
 
   /** The vector part's x, `this[0]`. */
   get x(): number { return this[0]; }
+  /** Writes the vector part's x (stored as float32). */
   set x(v: number) { this[0] = v; }
   /** The vector part's y, `this[1]`. */
   get y(): number { return this[1]; }
+  /** Writes the vector part's y (stored as float32). */
   set y(v: number) { this[1] = v; }
   /** The vector part's z, `this[2]`. */
   get z(): number { return this[2]; }
+  /** Writes the vector part's z (stored as float32). */
   set z(v: number) { this[2] = v; }
   /** The scalar part, `this[3]`. */
   get w(): number { return this[3]; }
+  /** Writes the scalar part (stored as float32). */
   set w(v: number) { this[3] = v; }
 
   /** A new `Quat` with the same components. */

@@ -528,6 +528,7 @@ export class Vec3 extends Float32Class {
   get x(): number {
     return this[0];
   }
+  /** Writes the first component (stored as float32). */
   set x(v: number) {
     this[0] = v;
   }
@@ -535,6 +536,7 @@ export class Vec3 extends Float32Class {
   get y(): number {
     return this[1];
   }
+  /** Writes the second component (stored as float32). */
   set y(v: number) {
     this[1] = v;
   }
@@ -542,6 +544,7 @@ export class Vec3 extends Float32Class {
   get z(): number {
     return this[2];
   }
+  /** Writes the third component (stored as float32). */
   set z(v: number) {
     this[2] = v;
   }

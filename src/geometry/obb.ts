@@ -728,7 +728,14 @@ export class OBB extends /*@__PURE__*/ inspectable<OBB>(inspectOBB) {
   }
 
   /** `{ center, halfExtents, rotation }` as arrays, with −Infinity and −0 as strings (JSON cannot carry them). */
-  toJSON(): { center: JSONNumber[]; halfExtents: JSONNumber[]; rotation: JSONNumber[] } {
+  toJSON(): {
+    /** The centre `[x, y, z]`. */
+    center: JSONNumber[];
+    /** The half-extents along the box's axes. */
+    halfExtents: JSONNumber[];
+    /** The 3×3 rotation, column-major: the box's unit axes. */
+    rotation: JSONNumber[];
+  } {
     const d = this.data;
     return { center: toJSONNumbers(d, 3), halfExtents: toJSONNumbers(d.subarray(3, 6), 3), rotation: toJSONNumbers(d.subarray(6, 15), 9) };
   }

@@ -428,7 +428,14 @@ export class Ray extends /*@__PURE__*/ inspectable<Ray>(inspectRay) {
   }
 
   /** `{ origin: [x, y, z], direction: [x, y, z], tMax }`, with Infinity and −0 as strings (JSON cannot carry them). */
-  toJSON(): { origin: JSONNumber[]; direction: JSONNumber[]; tMax: JSONNumber } {
+  toJSON(): {
+    /** The origin `[x, y, z]`. */
+    origin: JSONNumber[];
+    /** The direction `[x, y, z]`. */
+    direction: JSONNumber[];
+    /** The length in units of `direction`. */
+    tMax: JSONNumber;
+  } {
     const d = this.data;
     return { origin: toJSONNumbers(d, 3), direction: toJSONNumbers(d.subarray(3, 6), 3), tMax: toJSONNumber(d[6]) };
   }
@@ -437,6 +444,7 @@ export class Ray extends /*@__PURE__*/ inspectable<Ray>(inspectRay) {
   get tMax(): number {
     return this.data[6];
   }
+  /** Writes the ray's length (stored as float32; Infinity for an unbounded ray). */
   set tMax(t: number) {
     this.data[6] = t;
   }

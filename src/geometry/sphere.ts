@@ -425,6 +425,7 @@ export class Sphere extends /*@__PURE__*/ inspectable<Sphere>(inspectSphere) {
   get radius(): number {
     return this.data[3];
   }
+  /** Writes the radius (stored as float32). */
   set radius(r: number) {
     this.data[3] = r;
   }

@@ -156,7 +156,16 @@ export class AnimatedTransform extends /*@__PURE__*/ inspectable<AnimatedTransfo
   }
 
   /** `{ start: [16 numbers], startTime, end: [16 numbers], endTime }`: the keys as given, −0 as the string `"-0"`. */
-  toJSON(): { start: JSONNumber[]; startTime: JSONNumber; end: JSONNumber[]; endTime: JSONNumber } {
+  toJSON(): {
+    /** The start key, a column-major 4×4. */
+    start: JSONNumber[];
+    /** The time of the start key. */
+    startTime: JSONNumber;
+    /** The end key, a column-major 4×4. */
+    end: JSONNumber[];
+    /** The time of the end key. */
+    endTime: JSONNumber;
+  } {
     return {
       start: toJSONNumbers(this.startKey, 16),
       startTime: toJSONNumber(this.startTime),
