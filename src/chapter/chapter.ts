@@ -19,6 +19,8 @@
  *
  * Where the chapter's code is wrong, the wrapper follows the chapter's stated intent and the fix is
  * named in its doc comment; docs/chapter.md lists every erratum.
+ *
+ * @module raymath/chapter
  */
 import type { ReadonlyNumArray } from '../core/scalar.js';
 import { toRadians } from '../core/scalar.js';

@@ -14,6 +14,8 @@
  * recomputed without care, and converting a mesh's positions reverses its triangles' winding
  * (`triangleNormal(Sa, Sb, Sc) = −S·triangleNormal(a, b, c)`), so swap two indices of every
  * triangle to keep its front faces.
+ *
+ * @module raymath/coords
  */
 import type { NumArray, ReadonlyNumArray } from './scalar.js';
 

@@ -4,6 +4,8 @@
  *
  * Read float32, compute in double, round once on store; `out` may alias any input.
  * Local names follow `aCR`: `a12` is column 1, row 2, i.e. `a[5]`.
+ *
+ * @module raymath/mat3
  */
 import type { NumArray, ReadonlyNumArray } from './scalar.js';
 import { EPSILON } from './scalar.js';

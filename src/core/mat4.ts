@@ -6,6 +6,8 @@
  * after reading all inputs, so `out` may alias any input.
  *
  * Local names follow `aCR`: `a12` is column 1, row 2, i.e. `a[6]`.
+ *
+ * @module raymath/mat4
  */
 import type { NumArray, ReadonlyNumArray } from './scalar.js';
 import { EPSILON } from './scalar.js';

@@ -8,6 +8,8 @@
  *
  * A unit quaternion `q = (sin(θ/2)·n, cos(θ/2))` is the rotation by θ about the unit axis n;
  * `q` and `−q` are the same rotation. Functions that assume unit input say so.
+ *
+ * @module raymath/quat
  */
 import { EPSILON } from './scalar.js';
 import { checkFloat32, checkFloat32Numbers } from './validate.js';

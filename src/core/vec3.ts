@@ -14,6 +14,8 @@
  *
  * Free functions come first (gl-matrix style: output first, returned); the {@link Vec3} class
  * at the end forwards to them.
+ *
+ * @module raymath/vec3
  */
 import { EPSILON } from './scalar.js';
 import { checkFloat32, checkFloat32Numbers } from './validate.js';

@@ -4,6 +4,8 @@
  * Storage is `Float32Array`; arithmetic is plain JS doubles, written once, so `out` may alias any
  * input. A point `p` is `(p, 1)`, a direction `(v, 0)`; {@link toVec3} divides by `w` and is
  * continuous in `w` (no jump at 0, never NaN). gl-matrix style: output first, returned.
+ *
+ * @module raymath/vec4
  */
 import type { NumArray, ReadonlyNumArray } from './scalar.js';
 import { divideByW } from './vec3.js';

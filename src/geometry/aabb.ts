@@ -5,6 +5,8 @@
  * {@link union} and {@link expandByPoint}, contains nothing, and stays empty under {@link transform}.
  * Free functions take structural types ({@link AABBLike}), so plain `{ min: [..], max: [..] }`
  * objects work; the {@link AABB} class (last in this file) holds one `Float32Array` of 6.
+ *
+ * @module raymath/aabb
  */
 import { AFFINE_SUM_ERROR, BOX_IN, F32_STEP, FLOAT32_TINY, boundAffineTight, boundCorners, boundUnbounded } from './boxbound.js';
 import { checkFloat32, checkNumbers } from '../core/validate.js';

@@ -20,6 +20,8 @@
  *
  * Free functions take {@link FrustumLike} (`{ data }`, 24 numbers); the {@link Frustum} class
  * (last in this file) holds one `Float32Array(24)`.
+ *
+ * @module raymath/frustum
  */
 import type { DepthConvention } from '../core/mat4.js';
 import { checkNumbers } from '../core/validate.js';

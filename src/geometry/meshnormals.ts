@@ -10,6 +10,8 @@
  * (one normal by a 4×4's inverse transpose, normalized), `mat4.normalMatrix` (the 3×3 normal matrix
  * of a 4×4, a `Mat3`), `mat3` (multiply, invert, transpose), and `batch.transformNormals` (packed
  * normals by one matrix).
+ *
+ * @module raymath/normals
  */
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 

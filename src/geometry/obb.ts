@@ -12,6 +12,8 @@
  * half extent counts as empty) has `halfExtents = −Infinity`: it contains no point, intersects
  * nothing, is missed by every ray, and its {@link corners} (it has none) are all written as its
  * centre, never NaN.
+ *
+ * @module raymath/obb
  */
 import { checkNumbers } from '../core/validate.js';
 import { formatMatrix, formatTuple, fromJSONNumbers, inspectable, jsonObject, toJSONNumbers, type JSONNumber } from '../core/serialize.js';

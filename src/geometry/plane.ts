@@ -3,6 +3,8 @@
  * The signed distance of a point is `n·x + d` (positive on the side `n` points to). Functions take
  * any array-like of 4 and write any writable array-like `out`; {@link create} gives a
  * `Float32Array(4)`. Arithmetic is in double, rounded once on store.
+ *
+ * @module raymath/plane
  */
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import type { RayLike } from './ray.js';

@@ -4,6 +4,8 @@
  * Free functions take structural types ({@link RayLike}), so `{ origin: [..], direction: [..],
  * tMax: Infinity }` works; the {@link Ray} class (last in this file) holds one `Float32Array` of 7.
  * Matrices are 4×4 column-major with the translation in `m[12..14]`.
+ *
+ * @module raymath/ray
  */
 import type { DepthConvention } from '../core/mat4.js';
 import { invert, multiply } from '../core/mat4.js';

@@ -6,6 +6,8 @@
  * every input point after its centre and radius are rounded to the storage type (the radius is
  * measured from the stored centre and rounded up). Free functions take structural types
  * ({@link SphereLike}); the {@link Sphere} class (last in this file) holds one `Float32Array(4)`.
+ *
+ * @module raymath/sphere
  */
 import { float32Up } from '../core/scalar.js';
 import { checkFloat32, checkNumbers } from '../core/validate.js';

@@ -10,6 +10,8 @@
  * Tiers: {@link intersectRay} is watertight; {@link intersectRayMollerTrumbore} is the cheaper
  * classic test, which can let a ray through a shared edge or vertex (the README's tier guide says
  * when each is enough; docs/bench measures both, leaks included).
+ *
+ * @module raymath/triangle
  */
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import type { RayLike } from './ray.js';

@@ -11,6 +11,8 @@
  * that is not an integer in `[0, that number]` is a `RangeError` (`validate.checkCount`, once per
  * call), so no kernel reads or writes past an array. `out` may be the input array itself
  * (in-place), but not a different, overlapping view of it. Matrices are 4×4 column-major, translation in `m[12..14]`.
+ *
+ * @module raymath/batch
  */
 import { checkCount } from '../core/validate.js';
 import { available } from './count.js';

@@ -18,6 +18,8 @@
  * each arena is one instance on its own fixed-size memory, so its views never detach.
  * Counts: as in `batch`, `count` defaults to the whole elements every array holds and must be an
  * integer in `[0, that]` (`RangeError`).
+ *
+ * @module raymath/simd
  */
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import { checkCount } from '../core/validate.js';

@@ -8,6 +8,8 @@
  * so two mirrored keys interpolate as a proper motion composed with one fixed reflection
  * (`M(u) = T(u)·R(u)·S⁺(u)·diag(−1, 1, 1)`), never through a singular matrix (docs/motion-bounds.md).
  * Only a key pair that mixes a mirrored and an unmirrored key passes through `s[0] = 0`, as it must.
+ *
+ * @module raymath/animate
  */
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import type { AABBLike, MutableAABBLike } from '../geometry/aabb.js';

@@ -161,12 +161,15 @@ describe('docs site in Chromium', () => {
         doc,
       ).toBe(true);
     }
-    const modules = crawl.pages.filter((p) => p.startsWith('/modules/'));
-    for (const m of readModules().modules)
-      expect(
-        modules.some((p) => p.endsWith(`/${m.source.replace(/\.ts$/, '')}.html`) || p.includes(m.source.split('/').pop()!.replace(/\.ts$/, ''))),
-        m.name,
-      ).toBe(true);
+    // every module's page is named after its import path (raymath/normals, not geometry/meshnormals)
+    for (const m of readModules().modules) expect(crawl.pages, m.name).toContain(`/modules/raymath_${m.name}.html`);
+  });
+
+  it('a module page is titled with the import path a user writes', async () => {
+    const page = await browser.newPage();
+    await page.goto(`${origin}/modules/raymath_normals.html`);
+    expect(await page.locator('h1').first().textContent()).toMatch(/raymath\/normals/);
+    await page.close();
   });
 
   it('the front page shows the title once', async () => {
