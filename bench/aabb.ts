@@ -171,7 +171,8 @@ function randomBox(rng: Rng): Box {
 
 /** A ray from outside aimed near the box (about half hit). */
 function randomRay(rng: Rng, box: Box): Ray {
-  const target = Float32Array.of(rng.range(box.min[0] - 1, box.max[0] + 1), rng.range(box.min[1] - 1, box.max[1] + 1), rng.range(box.min[2] - 1, box.max[2] + 1));
+  const target = Float32Array.of(rng.range(box.min[0] - 1, box.max[0] + 1), rng.range(box.min[1] - 1, box.max[1] + 1),
+    rng.range(box.min[2] - 1, box.max[2] + 1));
   const d = rng.unitVec3();
   const s = rng.range(5, 20);
   return { origin: Float32Array.of(target[0] - s * d[0], target[1] - s * d[1], target[2] - s * d[2]), direction: d, tMax: Infinity };
@@ -207,7 +208,8 @@ export function oneRayScene(rng: Rng) {
     packed.set(b.min, 6 * i); packed.set(b.max, 6 * i + 3);
     tSpread.push(new THREE.Box3(new THREE.Vector3(b.min[0], b.min[1], b.min[2]), new THREE.Vector3(b.max[0], b.max[1], b.max[2])));
   }
-  const tOne = new THREE.Ray(new THREE.Vector3(one.origin[0], one.origin[1], one.origin[2]), new THREE.Vector3(one.direction[0], one.direction[1], one.direction[2]));
+  const tOne = new THREE.Ray(new THREE.Vector3(one.origin[0], one.origin[1], one.origin[2]),
+    new THREE.Vector3(one.direction[0], one.direction[1], one.direction[2]));
   return { one, oneInv, packed, spread, tSpread, tOne };
 }
 
@@ -233,23 +235,43 @@ function speed(): SpeedCase[] {
   const tOut64 = new Float32Array(POOL);
   const hits64 = intersectRayBoxes(tOut64, one, packed), threeHits64 = tSpread.filter((b: unknown) => tOne.intersectsBox(b)).length;
   return [
-    { op: 'aabb.transform', method: 'transform', lib: 'raymath', calls: POOL, note: 'centre/extent (Arvo) for affine m', fn: () => { for (let i = 0; i < POOL; i++) ra.transform(out, boxes[i], M[i]); do_not_optimize(out); } },
-    { op: 'aabb.transform', method: '8 corners', lib: 'bench', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) eightCorners(out, boxes[i], M[i]); do_not_optimize(out); } },
-    { op: 'aabb.transform', method: 'centre/extent only', lib: 'bench', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) centreExtentOnly(out, boxes[i], M[i]); do_not_optimize(out); } },
-    { op: 'aabb.transform', method: 'Box3.copy().applyMatrix4', lib: 'three', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) tOut.copy(tBox[i]).applyMatrix4(tM[i]); do_not_optimize(tOut); } },
-    { op: 'aabb.intersectRay', method: 'intersectRay', lib: 'raymath', calls: POOL, fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += ra.intersectRay(boxes[i], rays[i]); do_not_optimize(s); } },
-    { op: 'aabb.intersectRay', method: 'intersectRayInverse', lib: 'raymath', calls: POOL, note: '1/d precomputed', fn: () => { let s = 0; for (let i = 0; i < POOL; i++) { const r = rays[i]; s += ra.intersectRayInverse(boxes[i], r.origin, inv[i], r.tMax); } do_not_optimize(s); } },
-    { op: 'aabb.intersectRay', method: 'slab without pad', lib: 'bench', calls: POOL, fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += slabUnpadded(boxes[i], rays[i]); do_not_optimize(s); } },
-    { op: 'aabb.intersectRay', method: 'Ray.intersectsBox', lib: 'three', calls: POOL, fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += tRay[i].intersectsBox(tBox[i]) ? 1 : 0; do_not_optimize(s); } },
-    { op: 'aabb.intersectRay', method: 'read the inputs only (Float32Array)', lib: 'bench', calls: POOL, note: 'floor: no slab arithmetic', fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += readRayBoxInputs(boxes[i], rays[i]); do_not_optimize(s); } },
-    { op: 'aabb.intersectRay', method: 'read the inputs only (three objects)', lib: 'bench', calls: POOL, note: 'floor: no slab arithmetic', fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += readThreeRayBoxInputs(tBox[i], tRay[i]); do_not_optimize(s); } },
-    { op: 'aabb.intersectRay', method: 'slab test on two bare arrays', lib: 'bench', calls: POOL, note: 'AABB.data and Ray.data given directly: two arrays in place of four', fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += slabOnData(boxData[i], rayData[i]); do_not_optimize(s); } },
-    { op: 'aabb.intersectRay', method: 'read two bare arrays only', lib: 'bench', calls: POOL, note: 'floor: no slab arithmetic', fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += readDataInputs(boxData[i], rayData[i]); do_not_optimize(s); } },
-    { op: 'aabb.intersectRay', method: 'slab test via box.data/ray.data', lib: 'bench', calls: POOL, note: 'the same, reached through AABB and Ray objects', fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += slabViaClassData(cB[i], cR[i]); do_not_optimize(s); } },
-    { op: 'aabb.ray×64 boxes', method: 'batch.intersectRayBoxes', lib: 'raymath', calls: POOL, note: `boxes packed in one Float32Array; ${hits64} of ${POOL} hit`, fn: () => { do_not_optimize(intersectRayBoxes(tOut64, one, packed)); do_not_optimize(tOut64); } },
-    { op: 'aabb.ray×64 boxes', method: 'intersectRayInverse loop', lib: 'raymath', calls: POOL, note: '1/d once', fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += ra.intersectRayInverse(spread[i], one.origin, oneInv, one.tMax); do_not_optimize(s); } },
-    { op: 'aabb.ray×64 boxes', method: 'intersectRay loop', lib: 'raymath', calls: POOL, fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += ra.intersectRay(spread[i], one); do_not_optimize(s); } },
-    { op: 'aabb.ray×64 boxes', method: 'Ray.intersectsBox loop', lib: 'three', calls: POOL, note: `${threeHits64} of ${POOL} hit`, fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += tOne.intersectsBox(tSpread[i]) ? 1 : 0; do_not_optimize(s); } },
+    { op: 'aabb.transform', method: 'transform', lib: 'raymath', calls: POOL, note: 'centre/extent (Arvo) for affine m',
+      fn: () => { for (let i = 0; i < POOL; i++) ra.transform(out, boxes[i], M[i]); do_not_optimize(out); } },
+    { op: 'aabb.transform', method: '8 corners', lib: 'bench', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) eightCorners(out, boxes[i], M[i]); do_not_optimize(out); } },
+    { op: 'aabb.transform', method: 'centre/extent only', lib: 'bench', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) centreExtentOnly(out, boxes[i], M[i]); do_not_optimize(out); } },
+    { op: 'aabb.transform', method: 'Box3.copy().applyMatrix4', lib: 'three', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) tOut.copy(tBox[i]).applyMatrix4(tM[i]); do_not_optimize(tOut); } },
+    { op: 'aabb.intersectRay', method: 'intersectRay', lib: 'raymath', calls: POOL,
+      fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += ra.intersectRay(boxes[i], rays[i]); do_not_optimize(s); } },
+    { op: 'aabb.intersectRay', method: 'intersectRayInverse', lib: 'raymath', calls: POOL, note: '1/d precomputed',
+      fn: () => { let s = 0; for (let i = 0; i < POOL; i++) { const r = rays[i]; s += ra.intersectRayInverse(boxes[i], r.origin, inv[i],
+      r.tMax); } do_not_optimize(s); } },
+    { op: 'aabb.intersectRay', method: 'slab without pad', lib: 'bench', calls: POOL,
+      fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += slabUnpadded(boxes[i], rays[i]); do_not_optimize(s); } },
+    { op: 'aabb.intersectRay', method: 'Ray.intersectsBox', lib: 'three', calls: POOL,
+      fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += tRay[i].intersectsBox(tBox[i]) ? 1 : 0; do_not_optimize(s); } },
+    { op: 'aabb.intersectRay', method: 'read the inputs only (Float32Array)', lib: 'bench', calls: POOL, note: 'floor: no slab arithmetic',
+      fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += readRayBoxInputs(boxes[i], rays[i]); do_not_optimize(s); } },
+    { op: 'aabb.intersectRay', method: 'read the inputs only (three objects)', lib: 'bench', calls: POOL, note: 'floor: no slab arithmetic',
+      fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += readThreeRayBoxInputs(tBox[i], tRay[i]); do_not_optimize(s); } },
+    { op: 'aabb.intersectRay', method: 'slab test on two bare arrays', lib: 'bench', calls: POOL,
+      note: 'AABB.data and Ray.data given directly: two arrays in place of four',
+      fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += slabOnData(boxData[i], rayData[i]); do_not_optimize(s); } },
+    { op: 'aabb.intersectRay', method: 'read two bare arrays only', lib: 'bench', calls: POOL, note: 'floor: no slab arithmetic',
+      fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += readDataInputs(boxData[i], rayData[i]); do_not_optimize(s); } },
+    { op: 'aabb.intersectRay', method: 'slab test via box.data/ray.data', lib: 'bench', calls: POOL, note: 'the same, reached through AABB and Ray objects',
+      fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += slabViaClassData(cB[i], cR[i]); do_not_optimize(s); } },
+    { op: 'aabb.ray×64 boxes', method: 'batch.intersectRayBoxes', lib: 'raymath', calls: POOL,
+      note: `boxes packed in one Float32Array; ${hits64} of ${POOL} hit`,
+      fn: () => { do_not_optimize(intersectRayBoxes(tOut64, one, packed)); do_not_optimize(tOut64); } },
+    { op: 'aabb.ray×64 boxes', method: 'intersectRayInverse loop', lib: 'raymath', calls: POOL, note: '1/d once',
+      fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += ra.intersectRayInverse(spread[i], one.origin, oneInv, one.tMax); do_not_optimize(s); } },
+    { op: 'aabb.ray×64 boxes', method: 'intersectRay loop', lib: 'raymath', calls: POOL,
+      fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += ra.intersectRay(spread[i], one); do_not_optimize(s); } },
+    { op: 'aabb.ray×64 boxes', method: 'Ray.intersectsBox loop', lib: 'three', calls: POOL, note: `${threeHits64} of ${POOL} hit`,
+      fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += tOne.intersectsBox(tSpread[i]) ? 1 : 0; do_not_optimize(s); } },
   ];
 }
 
@@ -302,7 +324,8 @@ function accuracy(opts: AccuracyOptions): Accuracy[] {
   const sets: [string, [Box, Float32Array][]][] = [
     ['random affine', Array.from({ length: n }, () => [randomBox(rng), oracleAffine(rng)])],
     ['mirror (det < 0)', Array.from({ length: n }, () => [randomBox(rng), oracleAffine(rng, true)])],
-    ['huge translation (1e6)', Array.from({ length: n }, () => { const m = rng.affine(); m[12] *= 1e5; m[13] *= 1e5; m[14] *= 1e5; return [randomBox(rng), m]; })],
+    ['huge translation (1e6)', Array.from({ length: n },
+      () => { const m = rng.affine(); m[12] *= 1e5; m[13] *= 1e5; m[14] *= 1e5; return [randomBox(rng), m]; })],
     ['projective (box in front of the eye)', Array.from({ length: n }, () => {
       // a box in front of a perspective camera looking down −z
       const f = 1 / Math.tan(0.5), nr = 0.1, fr = 100;
@@ -342,7 +365,8 @@ function accuracy(opts: AccuracyOptions): Accuracy[] {
         const got = f(b, r);
         if (truth[k]) { hits++; misses.add(got); } else if (got) falseHits++;
       });
-      rows.push(misses.summary(RAYBOX, method, lib, regime, 'false-miss rate', `${hits} true hits of ${inputs.length}; ${falseHits} false hits (conservative)`));
+      rows.push(misses.summary(RAYBOX, method, lib, regime, 'false-miss rate',
+        `${hits} true hits of ${inputs.length}; ${falseHits} false hits (conservative)`));
     }
   }
   return rows;

@@ -21,7 +21,8 @@ export function accuracyMarkdown(records: readonly AccuracyRecord[]): string {
   const out: string[] = [
     '# Accuracy',
     '',
-    'Generated from the test suites (`RAYMATH_REPORT=1`, bench/accuracy-table.ts): each row is the worst error a test measured against an independent oracle in oracle/, with the bound it asserts.',
+    'Generated from the test suites (`RAYMATH_REPORT=1`, bench/accuracy-table.ts): each row is the worst error a test measured against an independent oracle ' +
+      'in oracle/, with the bound it asserts.',
     '',
   ];
   const modules = [...new Set(records.map((r) => r.module))].sort();
@@ -44,7 +45,8 @@ export function accuracyMarkdown(records: readonly AccuracyRecord[]): string {
     for (const r of rows) {
       const peer = r.peer ? `${r.peer.name}: ${num(r.peer.worst)}${r.peer.note ? ` (${r.peer.note})` : ''}` : '';
       out.push(
-        `| ${cellText(r.fn)} | ${cellText(r.inputs)} | ${cellText(r.metric)} | ${num(r.worst)} | ${num(r.bound)} | ${r.samples} | ${cellText(peer)} | ${cellText(r.note ?? '')} |`,
+        `| ${cellText(r.fn)} | ${cellText(r.inputs)} | ${cellText(r.metric)} | ${num(r.worst)} | ${num(r.bound)} | ${r.samples} | ${cellText(peer)} ` +
+          `| ${cellText(r.note ?? '')} |`,
       );
     }
     out.push('');
@@ -70,7 +72,8 @@ export function benchAccuracyMarkdown(rows: readonly BenchAccuracy[], date: stri
   const out: string[] = [
     "# The benchmark's accuracy figures",
     '',
-    `From docs/bench/results.json (\`npm run bench\`, full run of ${date}): per family, each method's worst error over all the input regimes of docs/stability.md, which is what the charts of docs/bench/ plot. NaN/∞ counts results that were not finite.`,
+    `From docs/bench/results.json (\`npm run bench\`, full run of ${date}): per family, each method's worst error over all the input regimes of ` +
+      `docs/stability.md, which is what the charts of docs/bench/ plot. NaN/∞ counts results that were not finite.`,
     '',
   ];
   for (const family of [...new Set(rows.map((r) => r.family))]) {

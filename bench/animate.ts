@@ -118,9 +118,12 @@ function speed(): SpeedCase[] {
   }
   const out: Box = { min: new Float32Array(3), max: new Float32Array(3) };
   return [
-    { op: 'animate.motionBounds', method: 'motionBounds', lib: 'raymath', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) ats[i].motionBounds(out, ms[i].box); do_not_optimize(out); } },
-    { op: 'animate.motionBounds', method: 'union of key boxes', lib: 'bench', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) { const m = ms[i]; unionOfKeys(out, m.box, m.start, m.end); } do_not_optimize(out); } },
-    { op: 'animate.motionBounds', method: `sampling ${SAMPLES}`, lib: 'bench', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) sampled(out, ms[i].box, ats[i], SAMPLES); do_not_optimize(out); } },
+    { op: 'animate.motionBounds', method: 'motionBounds', lib: 'raymath', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) ats[i].motionBounds(out, ms[i].box); do_not_optimize(out); } },
+    { op: 'animate.motionBounds', method: 'union of key boxes', lib: 'bench', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) { const m = ms[i]; unionOfKeys(out, m.box, m.start, m.end); } do_not_optimize(out); } },
+    { op: 'animate.motionBounds', method: `sampling ${SAMPLES}`, lib: 'bench', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) sampled(out, ms[i].box, ats[i], SAMPLES); do_not_optimize(out); } },
   ];
 }
 

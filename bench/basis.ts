@@ -57,7 +57,9 @@ export function basisRegimes(rng: Rng, n: number): [string, Float32Array[]][] {
       ...mk(() => nearPole(rng, -1, -4, -2.5)),
     ]],
     ['near the north pole (z ≈ +1)', mk(() => nearPole(rng, 1, -4, -2.5))],
-    ['near the ±x axis (|x| ≈ 0.001)', mk(() => { const x = (rng.next() < 0.5 ? -1 : 1) * rng.range(0.0009, 0.0011), phi = rng.range(0, 2 * Math.PI), r = Math.sqrt(1 - x * x); return Float32Array.of(x, r * Math.cos(phi), r * Math.sin(phi)); })],
+    ['near the ±x axis (|x| ≈ 0.001)',
+      mk(() => { const x = (rng.next() < 0.5 ? -1 : 1) * rng.range(0.0009, 0.0011), phi = rng.range(0, 2 * Math.PI),
+      r = Math.sqrt(1 - x * x); return Float32Array.of(x, r * Math.cos(phi), r * Math.sin(phi)); })],
     ['axes (±x, ±y, ±z)', [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]].map((v) => Float32Array.from(v))],
   ];
 }
@@ -86,9 +88,12 @@ function speed(): SpeedCase[] {
   for (let i = 0; i < POOL; i++) N.push(rng.unitVec3());
   const b = new Float32Array(3), c = new Float32Array(3);
   return [
-    { op: 'basis', method: 'orthonormalBasis', lib: 'raymath', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) rv.orthonormalBasis(b, c, N[i]); do_not_optimize(b); do_not_optimize(c); } },
-    { op: 'basis', method: 'Frisvad', lib: 'bench', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) frisvadBasis(b, c, N[i]); do_not_optimize(b); do_not_optimize(c); } },
-    { op: 'basis', method: 'constructCoordinateSystem', lib: 'chapter', calls: POOL, fn: () => { let r: any; for (let i = 0; i < POOL; i++) r = chapter.constructCoordinateSystem(N[i]); do_not_optimize(r); } },
+    { op: 'basis', method: 'orthonormalBasis', lib: 'raymath', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) rv.orthonormalBasis(b, c, N[i]); do_not_optimize(b); do_not_optimize(c); } },
+    { op: 'basis', method: 'Frisvad', lib: 'bench', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) frisvadBasis(b, c, N[i]); do_not_optimize(b); do_not_optimize(c); } },
+    { op: 'basis', method: 'constructCoordinateSystem', lib: 'chapter', calls: POOL,
+      fn: () => { let r: any; for (let i = 0; i < POOL; i++) r = chapter.constructCoordinateSystem(N[i]); do_not_optimize(r); } },
   ];
 }
 

@@ -85,15 +85,23 @@ function speed(): SpeedCase[] {
   }
   const tbox = new THREE.Box3();
   return [
-    { op: 'batch.transformBoxes', method: 'transformBoxes', lib: 'raymath', calls: 1, note: `${BOXES} boxes, affine`, fn: () => { rb.transformBoxes(boxesOut, boxes, m); do_not_optimize(boxesOut); } },
-    { op: 'batch.transformBoxes', method: 'aabb.transform loop', lib: 'raymath', calls: 1, fn: () => { aabbLoop(boxesOut, boxes, m); do_not_optimize(boxesOut); } },
-    { op: 'batch.transformBoxes', method: 'Box3.applyMatrix4 loop', lib: 'three', calls: 1, fn: () => { box3Loop(boxesOut, boxes, tm, tbox); do_not_optimize(boxesOut); } },
-    { op: 'batch.transformPoints', method: 'transformPoints', lib: 'raymath', calls: 1, note: `${POINTS} points`, fn: () => { rb.transformPoints(out, pts, m); do_not_optimize(out); } },
-    { op: 'batch.transformPoints', method: 'vec3.transformMat4 loop', lib: 'gl-matrix', calls: 1, fn: () => { glMatrixLoop(out, pts, m); do_not_optimize(out); } },
+    { op: 'batch.transformBoxes', method: 'transformBoxes', lib: 'raymath', calls: 1, note: `${BOXES} boxes, affine`,
+      fn: () => { rb.transformBoxes(boxesOut, boxes, m); do_not_optimize(boxesOut); } },
+    { op: 'batch.transformBoxes', method: 'aabb.transform loop', lib: 'raymath', calls: 1,
+      fn: () => { aabbLoop(boxesOut, boxes, m); do_not_optimize(boxesOut); } },
+    { op: 'batch.transformBoxes', method: 'Box3.applyMatrix4 loop', lib: 'three', calls: 1,
+      fn: () => { box3Loop(boxesOut, boxes, tm, tbox); do_not_optimize(boxesOut); } },
+    { op: 'batch.transformPoints', method: 'transformPoints', lib: 'raymath', calls: 1, note: `${POINTS} points`,
+      fn: () => { rb.transformPoints(out, pts, m); do_not_optimize(out); } },
+    { op: 'batch.transformPoints', method: 'vec3.transformMat4 loop', lib: 'gl-matrix', calls: 1,
+      fn: () => { glMatrixLoop(out, pts, m); do_not_optimize(out); } },
     { op: 'batch.transformPoints', method: 'Vector3.applyMatrix4 loop', lib: 'three', calls: 1, fn: () => { threeLoop(out, pts, tm); do_not_optimize(out); } },
-    { op: 'vertexNormals', method: "vertexNormals 'angle'", lib: 'raymath', calls: 1, note: `${triangles} triangles`, fn: () => { rn.vertexNormals(normals, mesh.positions, mesh.indices); do_not_optimize(normals); } },
-    { op: 'vertexNormals', method: "vertexNormals 'area'", lib: 'raymath', calls: 1, fn: () => { rn.vertexNormals(normals, mesh.positions, mesh.indices, 'area'); do_not_optimize(normals); } },
-    { op: 'vertexNormals', method: 'BufferGeometry.computeVertexNormals', lib: 'three', calls: 1, note: 'area weighting', fn: () => { geo.computeVertexNormals(); do_not_optimize(geo); } },
+    { op: 'vertexNormals', method: "vertexNormals 'angle'", lib: 'raymath', calls: 1, note: `${triangles} triangles`,
+      fn: () => { rn.vertexNormals(normals, mesh.positions, mesh.indices); do_not_optimize(normals); } },
+    { op: 'vertexNormals', method: "vertexNormals 'area'", lib: 'raymath', calls: 1,
+      fn: () => { rn.vertexNormals(normals, mesh.positions, mesh.indices, 'area'); do_not_optimize(normals); } },
+    { op: 'vertexNormals', method: 'BufferGeometry.computeVertexNormals', lib: 'three', calls: 1, note: 'area weighting',
+      fn: () => { geo.computeVertexNormals(); do_not_optimize(geo); } },
   ];
 }
 

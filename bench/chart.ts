@@ -570,7 +570,10 @@ function frame(title: string, lines: string[], panels: Spec[]): vl.TopLevelSpec 
 }
 
 function machineLine(results: Results): string {
-  return `${results.mode === 'full' ? 'Full' : 'Quick'} run of ${results.machine.date.slice(0, 10)}: ${results.machine.cpu}, ${results.machine.cores} cores, Node ${results.machine.node}; times are medians of ${results.timing.runs} runs.`;
+  return (
+    `${results.mode === 'full' ? 'Full' : 'Quick'} run of ${results.machine.date.slice(0, 10)}: ${results.machine.cpu}, ${results.machine.cores} cores, ` +
+    `Node ${results.machine.node}; times are medians of ${results.timing.runs} runs.`
+  );
 }
 
 /** Chooses a time unit for a range of ns values: the axis title's unit and the divisor. */
@@ -695,7 +698,8 @@ function overviewSpec(results: Results, interactive: boolean, short: Fallback): 
   return frame(
     'raymath against the fastest peer, per family',
     [
-      "x: raymath's time ÷ the fastest peer's (below 1: raymath is faster). y: raymath's worst error ÷ that peer's (below 1: raymath is more accurate). Each family's own error metric; one point per family.",
+      "x: raymath's time ÷ the fastest peer's (below 1: raymath is faster). y: raymath's worst error ÷ that peer's (below 1: raymath is more accurate). Each " +
+        "family's own error metric; one point per family.",
       ...(left.length ? [`Families without a peer (not shown): ${left.join(', ')}.`] : []),
       machineLine(results),
     ],

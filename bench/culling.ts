@@ -39,7 +39,8 @@ function sceneBoxes(rng: Rng, s: Scene, n: number) {
   const ours: { min: Float32Array; max: Float32Array }[] = [], theirs: any[] = [];
   for (let i = 0; i < n; i++) {
     ours.push({ min: packed.subarray(6 * i, 6 * i + 3), max: packed.subarray(6 * i + 3, 6 * i + 6) });
-    theirs.push(new THREE.Box3(new THREE.Vector3(packed[6 * i], packed[6 * i + 1], packed[6 * i + 2]), new THREE.Vector3(packed[6 * i + 3], packed[6 * i + 4], packed[6 * i + 5])));
+    theirs.push(new THREE.Box3(new THREE.Vector3(packed[6 * i], packed[6 * i + 1], packed[6 * i + 2]),
+      new THREE.Vector3(packed[6 * i + 3], packed[6 * i + 4], packed[6 * i + 5])));
   }
   return { packed, ours, theirs };
 }
@@ -77,19 +78,33 @@ function speed(): SpeedCase[] {
   const outS = new sp.Sphere(), tOut = new THREE.Sphere(), tp = new THREE.Vector3();
   let k = 0;
   return [
-    { op: 'frustum.intersectsAABB', method: 'intersectsAABB', lib: 'raymath', calls: POOL, note: 'per box, adversarial boxes', fn: () => { k = 0; for (let i = 0; i < POOL; i++) if (fr.intersectsAABB(f, B.ours[i])) k++; do_not_optimize(k); } },
-    { op: 'frustum.intersectsAABB', method: 'intersectsAABBCornerTested', lib: 'raymath', calls: POOL, fn: () => { k = 0; for (let i = 0; i < POOL; i++) if (fr.intersectsAABBCornerTested(f, B.ours[i])) k++; do_not_optimize(k); } },
-    { op: 'frustum.intersectsAABB', method: 'Frustum.intersectsBox', lib: 'three', calls: POOL, fn: () => { k = 0; for (let i = 0; i < POOL; i++) if (tf.intersectsBox(B.theirs[i])) k++; do_not_optimize(k); } },
-    { op: 'frustum.intersectsSphere', method: 'intersectsSphere', lib: 'raymath', calls: POOL, fn: () => { k = 0; for (let i = 0; i < POOL; i++) if (fr.intersectsSphere(f, S[i])) k++; do_not_optimize(k); } },
-    { op: 'frustum.intersectsSphere', method: 'Frustum.intersectsSphere', lib: 'three', calls: POOL, fn: () => { k = 0; for (let i = 0; i < POOL; i++) if (tf.intersectsSphere(TS[i])) k++; do_not_optimize(k); } },
-    { op: 'frustum.intersectsOBB', method: 'intersectsOBB', lib: 'raymath', calls: POOL, fn: () => { k = 0; for (let i = 0; i < POOL; i++) if (fr.intersectsOBB(f, O[i])) k++; do_not_optimize(k); } },
-    { op: 'batch.cullBoxes', method: 'batch.cullBoxes', lib: 'raymath', calls: 1, note: `${CULL_BOXES} boxes`, fn: () => { do_not_optimize(rb.cullBoxes(mask, f, big.packed)); } },
-    { op: 'batch.cullBoxes', method: 'Frustum.intersectsBox loop', lib: 'three', calls: 1, fn: () => { k = 0; for (let i = 0; i < CULL_BOXES; i++) { const kept = tf.intersectsBox(big.theirs[i]); mask[i] = kept ? 1 : 0; if (kept) k++; } do_not_optimize(k); } },
-    { op: 'sphere.intersectRay', method: 'intersectRay', lib: 'raymath', calls: POOL, fn: () => { let t = 0; for (let i = 0; i < POOL; i++) t += sp.intersectRay(spheres[i], rays[i]); do_not_optimize(t); } },
-    { op: 'sphere.intersectRay', method: 'Ray.intersectSphere', lib: 'three', calls: POOL, fn: () => { let h = 0; for (let i = 0; i < POOL; i++) if (trays[i].intersectSphere(tspheres[i], tp)) h++; do_not_optimize(h); } },
-    { op: 'sphere.fromPoints', method: 'fromPoints (Ritter)', lib: 'raymath', calls: 1, note: '1000 points', fn: () => { do_not_optimize(sp.fromPoints(outS, cloud)); } },
-    { op: 'sphere.fromPoints', method: 'fromPointsMinimal (Welzl)', lib: 'raymath', calls: 1, fn: () => { do_not_optimize(sp.fromPointsMinimal(outS, cloud)); } },
-    { op: 'sphere.fromPoints', method: 'Sphere.setFromPoints', lib: 'three', calls: 1, note: 'box centre', fn: () => { do_not_optimize(tOut.setFromPoints(cloudV3)); } },
+    { op: 'frustum.intersectsAABB', method: 'intersectsAABB', lib: 'raymath', calls: POOL, note: 'per box, adversarial boxes',
+      fn: () => { k = 0; for (let i = 0; i < POOL; i++) if (fr.intersectsAABB(f, B.ours[i])) k++; do_not_optimize(k); } },
+    { op: 'frustum.intersectsAABB', method: 'intersectsAABBCornerTested', lib: 'raymath', calls: POOL,
+      fn: () => { k = 0; for (let i = 0; i < POOL; i++) if (fr.intersectsAABBCornerTested(f, B.ours[i])) k++; do_not_optimize(k); } },
+    { op: 'frustum.intersectsAABB', method: 'Frustum.intersectsBox', lib: 'three', calls: POOL,
+      fn: () => { k = 0; for (let i = 0; i < POOL; i++) if (tf.intersectsBox(B.theirs[i])) k++; do_not_optimize(k); } },
+    { op: 'frustum.intersectsSphere', method: 'intersectsSphere', lib: 'raymath', calls: POOL,
+      fn: () => { k = 0; for (let i = 0; i < POOL; i++) if (fr.intersectsSphere(f, S[i])) k++; do_not_optimize(k); } },
+    { op: 'frustum.intersectsSphere', method: 'Frustum.intersectsSphere', lib: 'three', calls: POOL,
+      fn: () => { k = 0; for (let i = 0; i < POOL; i++) if (tf.intersectsSphere(TS[i])) k++; do_not_optimize(k); } },
+    { op: 'frustum.intersectsOBB', method: 'intersectsOBB', lib: 'raymath', calls: POOL,
+      fn: () => { k = 0; for (let i = 0; i < POOL; i++) if (fr.intersectsOBB(f, O[i])) k++; do_not_optimize(k); } },
+    { op: 'batch.cullBoxes', method: 'batch.cullBoxes', lib: 'raymath', calls: 1, note: `${CULL_BOXES} boxes`,
+      fn: () => { do_not_optimize(rb.cullBoxes(mask, f, big.packed)); } },
+    { op: 'batch.cullBoxes', method: 'Frustum.intersectsBox loop', lib: 'three', calls: 1,
+      fn: () => { k = 0; for (let i = 0; i < CULL_BOXES; i++) { const kept = tf.intersectsBox(big.theirs[i]); mask[i] = kept ?
+      1 : 0; if (kept) k++; } do_not_optimize(k); } },
+    { op: 'sphere.intersectRay', method: 'intersectRay', lib: 'raymath', calls: POOL,
+      fn: () => { let t = 0; for (let i = 0; i < POOL; i++) t += sp.intersectRay(spheres[i], rays[i]); do_not_optimize(t); } },
+    { op: 'sphere.intersectRay', method: 'Ray.intersectSphere', lib: 'three', calls: POOL,
+      fn: () => { let h = 0; for (let i = 0; i < POOL; i++) if (trays[i].intersectSphere(tspheres[i], tp)) h++; do_not_optimize(h); } },
+    { op: 'sphere.fromPoints', method: 'fromPoints (Ritter)', lib: 'raymath', calls: 1, note: '1000 points',
+      fn: () => { do_not_optimize(sp.fromPoints(outS, cloud)); } },
+    { op: 'sphere.fromPoints', method: 'fromPointsMinimal (Welzl)', lib: 'raymath', calls: 1,
+      fn: () => { do_not_optimize(sp.fromPointsMinimal(outS, cloud)); } },
+    { op: 'sphere.fromPoints', method: 'Sphere.setFromPoints', lib: 'three', calls: 1, note: 'box centre',
+      fn: () => { do_not_optimize(tOut.setFromPoints(cloudV3)); } },
   ];
 }
 
@@ -219,7 +234,8 @@ export const cullingFamily: Family = {
     { family: CULL_BOX, method: 'intersectsAABBCornerTested', time: { op: 'frustum.intersectsAABB', lib: 'raymath', method: 'intersectsAABBCornerTested' } },
     { family: CULL_BOX, method: 'three Frustum.intersectsBox', time: { op: 'frustum.intersectsAABB', lib: 'three', method: 'Frustum.intersectsBox' } },
     { family: CULL_SPHERE, method: 'intersectsSphere', time: { op: 'frustum.intersectsSphere', lib: 'raymath', method: 'intersectsSphere' } },
-    { family: CULL_SPHERE, method: 'three Frustum.intersectsSphere', time: { op: 'frustum.intersectsSphere', lib: 'three', method: 'Frustum.intersectsSphere' } },
+    { family: CULL_SPHERE, method: 'three Frustum.intersectsSphere',
+      time: { op: 'frustum.intersectsSphere', lib: 'three', method: 'Frustum.intersectsSphere' } },
     { family: RAY_SPHERE, method: 'intersectRay (Haines et al.)', time: { op: 'sphere.intersectRay', lib: 'raymath', method: 'intersectRay' } },
     { family: RAY_SPHERE, method: 'three Ray.intersectSphere', time: { op: 'sphere.intersectRay', lib: 'three', method: 'Ray.intersectSphere' } },
     { family: SPHERE_FIT, method: 'fromPoints (Ritter)', time: { op: 'sphere.fromPoints', lib: 'raymath', method: 'fromPoints (Ritter)' } },

@@ -130,7 +130,8 @@ export function depthFigure(): Figure {
   return {
     id: 'depth-precision',
     title: 'Depth precision: the smallest separation a depth buffer orders',
-    subtitle: [`near = ${NEAR}, far = ${FAR} (reverse-Z also infinite). Depth computed in double from the float32 matrix, stored as float32`, 'or 24-bit fixed point (dashed). The four forward-Z lines coincide: in double, −1..1 mapped to 0..1 is the 0..1 depth.'],
+    subtitle: [`near = ${NEAR}, far = ${FAR} (reverse-Z also infinite). Depth computed in double from the float32 matrix, stored as float32`,
+      'or 24-bit fixed point (dashed). The four forward-Z lines coincide: in double, −1..1 mapped to 0..1 is the 0..1 depth.'],
     x: { title: 'distance from the eye z (eye-space depth)', unit: 'world units', scale: 'log' },
     y: { title: 'smallest separation ordered, Δz / z', unit: 'relative', scale: 'log' },
     series: depthConventions().map((c) => ({ name: c.name, dashed: c.storage === 'unorm24', points: zs.map((z) => ({ x: z, y: resolution(c, z) / z })) })),
@@ -138,9 +139,13 @@ export function depthFigure(): Figure {
 }
 
 const NOTES: Record<string, string> = {
-  'OpenGL −1..1 (perspective), float32': 'the same as 0..1 here: in double, −1..1 mapped to the window by d/2 + 1/2 is the 0..1 depth (a float32 vertex pipeline adds its own rounding, not modelled)',
-  '0..1 (perspectiveZO), 24-bit fixed': 'the same as float32: forward-Z depths far from the eye lie in [0.5, 1), where the float32 step is 2^-24, the 24-bit step',
-  'reverse-Z, far 1e5 (perspectiveReverseZ), float32': 'distant depths lie near 0, where float32 steps shrink with the value: the relative resolution stays near 2^-23 at every distance',
+  'OpenGL −1..1 (perspective), float32':
+    'the same as 0..1 here: in double, −1..1 mapped to the window by d/2 + 1/2 is the 0..1 depth (a float32 vertex pipeline adds ' +
+    'its own rounding, not modelled)',
+  '0..1 (perspectiveZO), 24-bit fixed':
+    'the same as float32: forward-Z depths far from the eye lie in [0.5, 1), where the float32 step is 2^-24, the 24-bit step',
+  'reverse-Z, far 1e5 (perspectiveReverseZ), float32':
+    'distant depths lie near 0, where float32 steps shrink with the value: the relative resolution stays near 2^-23 at every distance',
 };
 
 function depthAccuracy(opts: AccuracyOptions): Accuracy[] {
@@ -209,7 +214,8 @@ function frustumProjection(depth: DepthConvention, cam: FrustumCamera64): Float3
   return P;
 }
 
-function pickCase(regime: string, depth: DepthConvention, eye: ArrayLike<number>, target: ArrayLike<number>, up: ArrayLike<number>, P: Float32Array, want: (x: number, y: number) => Ray64): PickCase {
+function pickCase(regime: string, depth: DepthConvention, eye: ArrayLike<number>, target: ArrayLike<number>, up: ArrayLike<number>, P: Float32Array,
+  want: (x: number, y: number) => Ray64): PickCase {
   const view = rm.lookAt(new Float32Array(16), eye, target, up);
   return { regime, depth, want, view, projection: P, vp: rm.multiply(new Float32Array(16), P, view), mat4View: Mat4.from(view), mat4Projection: Mat4.from(P) };
 }
@@ -327,19 +333,30 @@ function speed(): SpeedCase[] {
   const out = new Float32Array(16), dir = new Float32Array(3), ray = new Ray();
   const near = 0.1, far = 100;
   return [
-    { op: 'mat4.perspectiveReverseZ', method: 'perspectiveReverseZ', lib: 'raymath', calls: POOL, note: 'infinite far', fn: () => { for (let i = 0; i < POOL; i++) rm.perspectiveReverseZ(out, fov[i], asp[i], near); do_not_optimize(out); } },
-    { op: 'mat4.perspectiveReverseZ', method: 'mat4.perspectiveReverseZ', lib: 'wgpu-matrix', calls: POOL, note: 'infinite far', fn: () => { for (let i = 0; i < POOL; i++) wMat4.perspectiveReverseZ(fov[i], asp[i], near, Infinity, out); do_not_optimize(out); } },
-    { op: 'mat4.perspectiveReverseZ (far 100)', method: 'perspectiveReverseZ', lib: 'raymath', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) rm.perspectiveReverseZ(out, fov[i], asp[i], near, far); do_not_optimize(out); } },
-    { op: 'mat4.perspectiveReverseZ (far 100)', method: 'mat4.perspectiveReverseZ', lib: 'wgpu-matrix', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) wMat4.perspectiveReverseZ(fov[i], asp[i], near, far, out); do_not_optimize(out); } },
+    { op: 'mat4.perspectiveReverseZ', method: 'perspectiveReverseZ', lib: 'raymath', calls: POOL, note: 'infinite far',
+      fn: () => { for (let i = 0; i < POOL; i++) rm.perspectiveReverseZ(out, fov[i], asp[i], near); do_not_optimize(out); } },
+    { op: 'mat4.perspectiveReverseZ', method: 'mat4.perspectiveReverseZ', lib: 'wgpu-matrix', calls: POOL, note: 'infinite far',
+      fn: () => { for (let i = 0; i < POOL; i++) wMat4.perspectiveReverseZ(fov[i], asp[i], near, Infinity, out); do_not_optimize(out); } },
+    { op: 'mat4.perspectiveReverseZ (far 100)', method: 'perspectiveReverseZ', lib: 'raymath', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) rm.perspectiveReverseZ(out, fov[i], asp[i], near, far); do_not_optimize(out); } },
+    { op: 'mat4.perspectiveReverseZ (far 100)', method: 'mat4.perspectiveReverseZ', lib: 'wgpu-matrix', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) wMat4.perspectiveReverseZ(fov[i], asp[i], near, far, out); do_not_optimize(out); } },
 
-    { op: 'mat4.targetTo', method: 'targetTo', lib: 'raymath', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) rm.targetTo(out, E[i], T[i], U[i]); do_not_optimize(out); } },
-    { op: 'mat4.targetTo', method: 'mat4.targetTo', lib: 'gl-matrix', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) glMat4.targetTo(out, E[i], T[i], U[i]); do_not_optimize(out); } },
+    { op: 'mat4.targetTo', method: 'targetTo', lib: 'raymath', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) rm.targetTo(out, E[i], T[i], U[i]); do_not_optimize(out); } },
+    { op: 'mat4.targetTo', method: 'mat4.targetTo', lib: 'gl-matrix', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) glMat4.targetTo(out, E[i], T[i], U[i]); do_not_optimize(out); } },
 
-    { op: 'ray.fromNDC (with invert)', method: 'mat4.invert + ray.fromNDC', lib: 'raymath', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) { rm.invert(out, vp[i]); fromNDC(ray, X[i], Y[i], out, 'ZO'); } do_not_optimize(ray); } },
-    { op: 'ray.fromNDC (inverse given)', method: 'ray.fromNDC', lib: 'raymath', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) fromNDC(ray, X[i], Y[i], inv[i], 'ZO'); do_not_optimize(ray); } },
-    { op: 'ray.fromNDC (with invert)', method: 'ray.fromCamera', lib: 'raymath', calls: POOL, note: 'view and projection given; product and inverse in double', fn: () => { for (let i = 0; i < POOL; i++) fromCamera(ray, X[i], Y[i], views[i], baseP, 'ZO'); do_not_optimize(ray); } },
-    { op: 'ray.fromNDC (with invert)', method: NAIVE, lib: 'gl-matrix', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) { glMat4.invert(out, vp[i]); naivePick(dir, X[i], Y[i], out, 0, 1); } do_not_optimize(dir); } },
-    { op: 'ray.fromNDC (inverse given)', method: '2 transformMat4 + normalize', lib: 'gl-matrix', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) naivePick(dir, X[i], Y[i], inv[i], 0, 1); do_not_optimize(dir); } },
+    { op: 'ray.fromNDC (with invert)', method: 'mat4.invert + ray.fromNDC', lib: 'raymath', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) { rm.invert(out, vp[i]); fromNDC(ray, X[i], Y[i], out, 'ZO'); } do_not_optimize(ray); } },
+    { op: 'ray.fromNDC (inverse given)', method: 'ray.fromNDC', lib: 'raymath', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) fromNDC(ray, X[i], Y[i], inv[i], 'ZO'); do_not_optimize(ray); } },
+    { op: 'ray.fromNDC (with invert)', method: 'ray.fromCamera', lib: 'raymath', calls: POOL, note: 'view and projection given; product and inverse in double',
+      fn: () => { for (let i = 0; i < POOL; i++) fromCamera(ray, X[i], Y[i], views[i], baseP, 'ZO'); do_not_optimize(ray); } },
+    { op: 'ray.fromNDC (with invert)', method: NAIVE, lib: 'gl-matrix', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) { glMat4.invert(out, vp[i]); naivePick(dir, X[i], Y[i], out, 0, 1); } do_not_optimize(dir); } },
+    { op: 'ray.fromNDC (inverse given)', method: '2 transformMat4 + normalize', lib: 'gl-matrix', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) naivePick(dir, X[i], Y[i], inv[i], 0, 1); do_not_optimize(dir); } },
   ];
 }
 

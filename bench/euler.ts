@@ -87,9 +87,13 @@ function speed(): SpeedCase[] {
   const out = new Float32Array(3), q = new Float32Array(4), m3 = new Float32Array(9);
   const e = new THREE.Euler();
   return [
-    { op: 'euler.extract', method: 'mat4.getEuler', lib: 'raymath', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) rm.getEuler(out, M[i], 'zyx'); do_not_optimize(out); } },
-    { op: 'euler.extract', method: 'quat.fromMat3 + toEuler', lib: 'raymath', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) { const m = M[i]; m3[0] = m[0]; m3[1] = m[1]; m3[2] = m[2]; m3[3] = m[4]; m3[4] = m[5]; m3[5] = m[6]; m3[6] = m[8]; m3[7] = m[9]; m3[8] = m[10]; rq.fromMat3(q, m3); rq.toEuler(out, q, 'zyx'); } do_not_optimize(out); } },
-    { op: 'euler.extract', method: 'Euler.setFromRotationMatrix', lib: 'three', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) e.setFromRotationMatrix(tM[i], 'ZYX'); do_not_optimize(e); } },
+    { op: 'euler.extract', method: 'mat4.getEuler', lib: 'raymath', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) rm.getEuler(out, M[i], 'zyx'); do_not_optimize(out); } },
+    { op: 'euler.extract', method: 'quat.fromMat3 + toEuler', lib: 'raymath', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) { const m = M[i]; m3[0] = m[0]; m3[1] = m[1]; m3[2] = m[2]; m3[3] = m[4]; m3[4] = m[5]; m3[5] = m[6]; m3[6] =
+      m[8]; m3[7] = m[9]; m3[8] = m[10]; rq.fromMat3(q, m3); rq.toEuler(out, q, 'zyx'); } do_not_optimize(out); } },
+    { op: 'euler.extract', method: 'Euler.setFromRotationMatrix', lib: 'three', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) e.setFromRotationMatrix(tM[i], 'ZYX'); do_not_optimize(e); } },
   ];
 }
 

@@ -137,7 +137,9 @@ export async function timeCases(cases: readonly SpeedCase[], opts: TimingOptions
     const el = (Date.now() - t0) / 1000;
     const ref = idx.find((k) => cases[k].lib === 'raymath') ?? idx[0];
     opts.log(
-      `  [${done}/${total}] ${op}: ${idx.length} cases × ${opts.runs} runs${again ? ` (measured twice: the first runs spread > ${REMEASURE_SPREAD * 100} %)` : ''}, raymath ${fmtNs(median(perCase[ref]))}  (${el.toFixed(0)} s elapsed, ~${((el / done) * (total - done)).toFixed(0)} s left)`,
+      `  [${done}/${total}] ${op}: ${idx.length} cases × ${opts.runs} ` +
+        `runs${again ? ` (measured twice: the first runs spread > ${REMEASURE_SPREAD * 100} %)` : ''}, raymath ${fmtNs(median(perCase[ref]))}  ` +
+        `(${el.toFixed(0)} s elapsed, ~${((el / done) * (total - done)).toFixed(0)} s left)`,
     );
   }
   return cases.map((c, k) => {

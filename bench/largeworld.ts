@@ -136,7 +136,8 @@ export function largeWorldFigure(perDistance = 16, seed = 1): Figure {
   return {
     id: 'large-world',
     title: 'Large worlds: screen error of a point 1 m in front of the eye',
-    subtitle: [`1920 × 1080 viewport, 60° vertical field of view; worst of ${perDistance} random views per distance.`, 'Float32 pipelines computed as a vertex shader does (each operation rounded to float32).'],
+    subtitle: [`1920 × 1080 viewport, 60° vertical field of view; worst of ${perDistance} random views per distance.`,
+      'Float32 pipelines computed as a vertex shader does (each operation rounded to float32).'],
     x: { title: 'distance of the eye from the origin', unit: 'm', scale: 'log' },
     y: { title: 'screen position error', unit: 'pixels', scale: 'log' },
     series,
@@ -197,9 +198,12 @@ function speed(): SpeedCase[] {
   for (let i = 0; i < pts.length; i++) pts[i] = 6.378137e6 * (rng.next() - 0.5) + rng.next();
   const hi = new Float32Array(pts.length), lo = new Float32Array(pts.length);
   return [
-    { op: 'mat4.relativeToEye', method: 'relativeToEye', lib: 'raymath', calls: POOL, note: 'Float64Array m and eye at 6.4·10^6 m', fn: () => { for (let i = 0; i < POOL; i++) rm.relativeToEye(out, ms[i], eyes[i]); do_not_optimize(out); } },
-    { op: 'mat4.relativeToEye', method: 'fromTranslation(−eye) + multiply (Float64Array)', lib: 'gl-matrix', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) glRelativeToEye(out, t, ms[i], negEyes[i]); do_not_optimize(out); } },
-    { op: 'batch.splitHighLow', method: 'splitHighLow', lib: 'raymath', calls: 1, note: `${SPLIT_POINTS} points`, fn: () => { rb.splitHighLow(hi, lo, pts); do_not_optimize(lo); } },
+    { op: 'mat4.relativeToEye', method: 'relativeToEye', lib: 'raymath', calls: POOL, note: 'Float64Array m and eye at 6.4·10^6 m',
+      fn: () => { for (let i = 0; i < POOL; i++) rm.relativeToEye(out, ms[i], eyes[i]); do_not_optimize(out); } },
+    { op: 'mat4.relativeToEye', method: 'fromTranslation(−eye) + multiply (Float64Array)', lib: 'gl-matrix', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) glRelativeToEye(out, t, ms[i], negEyes[i]); do_not_optimize(out); } },
+    { op: 'batch.splitHighLow', method: 'splitHighLow', lib: 'raymath', calls: 1, note: `${SPLIT_POINTS} points`,
+      fn: () => { rb.splitHighLow(hi, lo, pts); do_not_optimize(lo); } },
     { op: 'batch.splitHighLow', method: 'plain loop (fround, subtract)', lib: 'bench', calls: 1, fn: () => { plainSplit(hi, lo, pts); do_not_optimize(lo); } },
   ];
 }

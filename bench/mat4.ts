@@ -90,32 +90,58 @@ function speed(): SpeedCase[] {
   const RAD2DEG = 180 / Math.PI;
   const near = 0.1, far = 100;
   return [
-    { op: 'mat4.multiply', method: 'multiply', lib: 'raymath', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) rm.multiply(out, A[i], B[i]); do_not_optimize(out); } },
-    { op: 'mat4.multiply', method: 'multiplyAffine', lib: 'raymath', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) rm.multiplyAffine(out, A[i], B[i]); do_not_optimize(out); } },
-    { op: 'mat4.multiply', method: 'mat4.multiply', lib: 'gl-matrix', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) glMat4.multiply(out, A[i], B[i]); do_not_optimize(out); } },
-    { op: 'mat4.multiply', method: 'Matrix4.multiplyMatrices', lib: 'three', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) tOut.multiplyMatrices(tA[i], tB[i]); do_not_optimize(tOut); } },
-    { op: 'mat4.multiply', method: 'mat4.multiply', lib: 'wgpu-matrix', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) wMat4.multiply(A[i], B[i], out); do_not_optimize(out); } },
+    { op: 'mat4.multiply', method: 'multiply', lib: 'raymath', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) rm.multiply(out, A[i], B[i]); do_not_optimize(out); } },
+    { op: 'mat4.multiply', method: 'multiplyAffine', lib: 'raymath', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) rm.multiplyAffine(out, A[i], B[i]); do_not_optimize(out); } },
+    { op: 'mat4.multiply', method: 'mat4.multiply', lib: 'gl-matrix', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) glMat4.multiply(out, A[i], B[i]); do_not_optimize(out); } },
+    { op: 'mat4.multiply', method: 'Matrix4.multiplyMatrices', lib: 'three', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) tOut.multiplyMatrices(tA[i], tB[i]); do_not_optimize(tOut); } },
+    { op: 'mat4.multiply', method: 'mat4.multiply', lib: 'wgpu-matrix', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) wMat4.multiply(A[i], B[i], out); do_not_optimize(out); } },
 
-    { op: 'mat4.invert', method: 'invert', lib: 'raymath', calls: POOL, fn: () => { let r: any; for (let i = 0; i < POOL; i++) r = rm.invert(out, A[i]); do_not_optimize(r); } },
-    { op: 'mat4.invert', method: 'invertAffine', lib: 'raymath', calls: POOL, fn: () => { let r: any; for (let i = 0; i < POOL; i++) r = rm.invertAffine(out, A[i]); do_not_optimize(r); } },
-    { op: 'mat4.invert', method: 'mat4.invert', lib: 'gl-matrix', calls: POOL, fn: () => { let r: any; for (let i = 0; i < POOL; i++) r = glMat4.invert(out, A[i]); do_not_optimize(r); } },
-    { op: 'mat4.invert', method: 'Matrix4.copy().invert', lib: 'three', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) tOut.copy(tA[i]).invert(); do_not_optimize(tOut); } },
-    { op: 'mat4.invert', method: 'mat4.inverse', lib: 'wgpu-matrix', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) wMat4.inverse(A[i], out); do_not_optimize(out); } },
+    { op: 'mat4.invert', method: 'invert', lib: 'raymath', calls: POOL,
+      fn: () => { let r: any; for (let i = 0; i < POOL; i++) r = rm.invert(out, A[i]); do_not_optimize(r); } },
+    { op: 'mat4.invert', method: 'invertAffine', lib: 'raymath', calls: POOL,
+      fn: () => { let r: any; for (let i = 0; i < POOL; i++) r = rm.invertAffine(out, A[i]); do_not_optimize(r); } },
+    { op: 'mat4.invert', method: 'mat4.invert', lib: 'gl-matrix', calls: POOL,
+      fn: () => { let r: any; for (let i = 0; i < POOL; i++) r = glMat4.invert(out, A[i]); do_not_optimize(r); } },
+    { op: 'mat4.invert', method: 'Matrix4.copy().invert', lib: 'three', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) tOut.copy(tA[i]).invert(); do_not_optimize(tOut); } },
+    { op: 'mat4.invert', method: 'mat4.inverse', lib: 'wgpu-matrix', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) wMat4.inverse(A[i], out); do_not_optimize(out); } },
 
-    { op: 'mat4.lookAt', method: 'lookAt', lib: 'raymath', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) rm.lookAt(out, E[i], T[i], U[i]); do_not_optimize(out); } },
-    { op: 'mat4.lookAt', method: 'mat4.lookAt', lib: 'gl-matrix', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) glMat4.lookAt(out, E[i], T[i], U[i]); do_not_optimize(out); } },
-    { op: 'mat4.lookAt', method: 'Matrix4.lookAt', lib: 'three', calls: POOL, note: 'three sets the rotation part only', fn: () => { for (let i = 0; i < POOL; i++) tOut.lookAt(tE[i], tT[i], tU[i]); do_not_optimize(tOut); } },
-    { op: 'mat4.lookAt', method: 'mat4.lookAt', lib: 'wgpu-matrix', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) wMat4.lookAt(E[i], T[i], U[i], out); do_not_optimize(out); } },
+    { op: 'mat4.lookAt', method: 'lookAt', lib: 'raymath', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) rm.lookAt(out, E[i], T[i], U[i]); do_not_optimize(out); } },
+    { op: 'mat4.lookAt', method: 'mat4.lookAt', lib: 'gl-matrix', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) glMat4.lookAt(out, E[i], T[i], U[i]); do_not_optimize(out); } },
+    { op: 'mat4.lookAt', method: 'Matrix4.lookAt', lib: 'three', calls: POOL, note: 'three sets the rotation part only',
+      fn: () => { for (let i = 0; i < POOL; i++) tOut.lookAt(tE[i], tT[i], tU[i]); do_not_optimize(tOut); } },
+    { op: 'mat4.lookAt', method: 'mat4.lookAt', lib: 'wgpu-matrix', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) wMat4.lookAt(E[i], T[i], U[i], out); do_not_optimize(out); } },
 
-    { op: 'mat4.fromEuler', method: 'fromEuler', lib: 'raymath', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) { const a = ang[i]; rm.fromEuler(out, a[0], a[1], a[2], 'zyx'); } do_not_optimize(out); } },
-    { op: 'mat4.fromEuler', method: 'quat.fromEuler + mat4.fromQuat', lib: 'gl-matrix', calls: POOL, note: 'degrees', fn: () => { for (let i = 0; i < POOL; i++) { const a = ang[i]; glQuat.fromEuler(q, a[0] * RAD2DEG, a[1] * RAD2DEG, a[2] * RAD2DEG, 'zyx'); glMat4.fromQuat(out, q); } do_not_optimize(out); } },
-    { op: 'mat4.fromEuler', method: 'Matrix4.makeRotationFromEuler', lib: 'three', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) tOut.makeRotationFromEuler(tEul[i]); do_not_optimize(tOut); } },
-    { op: 'mat4.fromEuler', method: 'quat.fromEuler + mat4.fromQuat', lib: 'wgpu-matrix', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) { const a = ang[i]; wQuat.fromEuler(a[0], a[1], a[2], 'zyx', q); wMat4.fromQuat(q, out); } do_not_optimize(out); } },
+    { op: 'mat4.fromEuler', method: 'fromEuler', lib: 'raymath', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) { const a = ang[i]; rm.fromEuler(out, a[0], a[1], a[2], 'zyx'); } do_not_optimize(out); } },
+    { op: 'mat4.fromEuler', method: 'quat.fromEuler + mat4.fromQuat', lib: 'gl-matrix', calls: POOL, note: 'degrees',
+      fn: () => { for (let i = 0; i < POOL; i++) { const a = ang[i]; glQuat.fromEuler(q, a[0] * RAD2DEG, a[1] * RAD2DEG, a[2] * RAD2DEG,
+      'zyx'); glMat4.fromQuat(out, q); } do_not_optimize(out); } },
+    { op: 'mat4.fromEuler', method: 'Matrix4.makeRotationFromEuler', lib: 'three', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) tOut.makeRotationFromEuler(tEul[i]); do_not_optimize(tOut); } },
+    { op: 'mat4.fromEuler', method: 'quat.fromEuler + mat4.fromQuat', lib: 'wgpu-matrix', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) { const a = ang[i]; wQuat.fromEuler(a[0], a[1], a[2], 'zyx', q); wMat4.fromQuat(q,
+      out); } do_not_optimize(out); } },
 
-    { op: 'mat4.perspective', method: 'perspective', lib: 'raymath', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) rm.perspective(out, fov[i], asp[i], near, far); do_not_optimize(out); } },
-    { op: 'mat4.perspective', method: 'mat4.perspective', lib: 'gl-matrix', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) glMat4.perspective(out, fov[i], asp[i], near, far); do_not_optimize(out); } },
-    { op: 'mat4.perspective', method: 'Matrix4.makePerspective (from fov)', lib: 'three', calls: POOL, note: 'frustum bounds from the fov in the loop, as PerspectiveCamera does', fn: () => { for (let i = 0; i < POOL; i++) { const top = near * Math.tan(fov[i] / 2), right = top * asp[i]; tOut.makePerspective(-right, right, top, -top, near, far); } do_not_optimize(tOut); } },
-    { op: 'mat4.perspective', method: 'mat4.perspective', lib: 'wgpu-matrix', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) wMat4.perspective(fov[i], asp[i], near, far, out); do_not_optimize(out); } },
+    { op: 'mat4.perspective', method: 'perspective', lib: 'raymath', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) rm.perspective(out, fov[i], asp[i], near, far); do_not_optimize(out); } },
+    { op: 'mat4.perspective', method: 'mat4.perspective', lib: 'gl-matrix', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) glMat4.perspective(out, fov[i], asp[i], near, far); do_not_optimize(out); } },
+    { op: 'mat4.perspective', method: 'Matrix4.makePerspective (from fov)', lib: 'three', calls: POOL,
+      note: 'frustum bounds from the fov in the loop, as PerspectiveCamera does',
+      fn: () => { for (let i = 0; i < POOL; i++) { const top = near * Math.tan(fov[i] / 2),
+      right = top * asp[i]; tOut.makePerspective(-right, right, top, -top, near, far); } do_not_optimize(tOut); } },
+    { op: 'mat4.perspective', method: 'mat4.perspective', lib: 'wgpu-matrix', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) wMat4.perspective(fov[i], asp[i], near, far, out); do_not_optimize(out); } },
   ];
 }
 
@@ -191,7 +217,8 @@ const mulMethods: [string, string, string, Mul, boolean][] = [
   ['raymath multiply', 'raymath', 'multiply', (a, b) => rm.multiply(m16, a, b), false],
   ['raymath multiplyAffine', 'raymath', 'multiplyAffine', (a, b) => rm.multiplyAffine(m16, a, b), true],
   ['gl-matrix multiply', 'gl-matrix', 'mat4.multiply', (a, b) => glMat4.multiply(m16, a, b) as Float32Array, false],
-  ['three multiplyMatrices', 'three', 'Matrix4.multiplyMatrices', (a, b) => Float32Array.from(tc.multiplyMatrices(ta.fromArray(a), tb.fromArray(b)).elements as number[]), false],
+  ['three multiplyMatrices', 'three', 'Matrix4.multiplyMatrices',
+    (a, b) => Float32Array.from(tc.multiplyMatrices(ta.fromArray(a), tb.fromArray(b)).elements as number[]), false],
   ['wgpu-matrix multiply', 'wgpu-matrix', 'mat4.multiply', (a, b) => wMat4.multiply(a, b, m16), false],
 ];
 
@@ -259,7 +286,8 @@ function accuracy(opts: AccuracyOptions): Accuracy[] {
       if (finite && big === 0) zero++;
       r.add(false);
     }
-    rows.push(r.summary(SINGULAR, method, lib, 'singular (a zero column)', 'rate of "inverses" returned for a singular matrix (null is right)', `${r.nonFinite} with NaN/Infinity, ${zero} zero matrices`));
+    rows.push(r.summary(SINGULAR, method, lib, 'singular (a zero column)', 'rate of "inverses" returned for a singular matrix (null is right)',
+      `${r.nonFinite} with NaN/Infinity, ${zero} zero matrices`));
   }
   return rows;
 }

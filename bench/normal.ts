@@ -118,12 +118,20 @@ function speed(): SpeedCase[] {
   const tM: any[] = M.map((m) => new THREE.Matrix4().fromArray(m)), tN: any[] = N.map((v) => new THREE.Vector3(v[0], v[1], v[2]));
   const tm3 = new THREE.Matrix3(), tOut = new THREE.Vector3();
   return [
-    { op: 'normal transform', method: 'transformNormal', lib: 'raymath', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) rv.transformNormal(out, N[i], M[i]); do_not_optimize(out); } },
-    { op: 'normal transform', method: 'normalMatrix + transformMat3', lib: 'raymath', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) { rm.normalMatrix(nm, M[i]); glVec3.normalize(out, glVec3.transformMat3(out, N[i], nm)); } do_not_optimize(out); } },
-    { op: 'normal transform', method: 'mat3.normalFromMat4 + transformMat3', lib: 'gl-matrix', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) { glMat3.normalFromMat4(nm, M[i]); glVec3.normalize(out, glVec3.transformMat3(out, N[i], nm)); } do_not_optimize(out); } },
-    { op: 'normal transform', method: 'getNormalMatrix + applyNormalMatrix', lib: 'three', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) { tm3.getNormalMatrix(tM[i]); tOut.copy(tN[i]).applyNormalMatrix(tm3); } do_not_optimize(tOut); } },
-    { op: 'normal transform', method: 'cofactor (unsigned)', lib: 'bench', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) cofactorUnsigned(out, N[i], M[i]); do_not_optimize(out); } },
-    { op: 'normal transform', method: 'transformVector + normalize', lib: 'raymath', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) rv.normalize(out, rv.transformVector(out, N[i], M[i])); do_not_optimize(out); } },
+    { op: 'normal transform', method: 'transformNormal', lib: 'raymath', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) rv.transformNormal(out, N[i], M[i]); do_not_optimize(out); } },
+    { op: 'normal transform', method: 'normalMatrix + transformMat3', lib: 'raymath', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) { rm.normalMatrix(nm, M[i]); glVec3.normalize(out,
+      glVec3.transformMat3(out, N[i], nm)); } do_not_optimize(out); } },
+    { op: 'normal transform', method: 'mat3.normalFromMat4 + transformMat3', lib: 'gl-matrix', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) { glMat3.normalFromMat4(nm, M[i]); glVec3.normalize(out,
+      glVec3.transformMat3(out, N[i], nm)); } do_not_optimize(out); } },
+    { op: 'normal transform', method: 'getNormalMatrix + applyNormalMatrix', lib: 'three', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) { tm3.getNormalMatrix(tM[i]); tOut.copy(tN[i]).applyNormalMatrix(tm3); } do_not_optimize(tOut); } },
+    { op: 'normal transform', method: 'cofactor (unsigned)', lib: 'bench', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) cofactorUnsigned(out, N[i], M[i]); do_not_optimize(out); } },
+    { op: 'normal transform', method: 'transformVector + normalize', lib: 'raymath', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) rv.normalize(out, rv.transformVector(out, N[i], M[i])); do_not_optimize(out); } },
   ];
 }
 

@@ -27,7 +27,8 @@ export function satPlain(a: Box, b: Box): boolean {
 }
 
 function toThree(b: Box): any {
-  return new ThreeOBB(new THREE.Vector3(b.center[0], b.center[1], b.center[2]), new THREE.Vector3(b.halfExtents[0], b.halfExtents[1], b.halfExtents[2]), new THREE.Matrix3().fromArray(b.rotation));
+  return new ThreeOBB(new THREE.Vector3(b.center[0], b.center[1], b.center[2]), new THREE.Vector3(b.halfExtents[0], b.halfExtents[1], b.halfExtents[2]),
+    new THREE.Matrix3().fromArray(b.rotation));
 }
 
 type Pred = (a: Box, b: Box) => boolean;
@@ -76,7 +77,8 @@ function accuracy(opts: AccuracyOptions): Accuracy[] {
         r.add(got === truth);
         if (truth && !got) falseSep++;
       }
-      rows.push(r.summary(OBBOBB, method, lib, regime, 'false-result rate', `${falseSep} overlapping pairs reported separated; ${skipped} undecidable pairs skipped (|gap| ≤ 1e-6 of the pair's size)`));
+      rows.push(r.summary(OBBOBB, method, lib, regime, 'false-result rate',
+        `${falseSep} overlapping pairs reported separated; ${skipped} undecidable pairs skipped (|gap| ≤ 1e-6 of the pair's size)`));
     }
   }
   return rows;
@@ -101,11 +103,16 @@ function speed(): SpeedCase[] {
   }
   const hit = new THREE.Vector3();
   return [
-    { op: 'obb.intersects', method: 'intersects', lib: 'raymath', calls: POOL, note: 'overlapping pairs (all 15 axes)', fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += ro.intersects(A[i], B[i]) ? 1 : 0; do_not_optimize(s); } },
-    { op: 'obb.intersects', method: 'SAT without fix', lib: 'bench', calls: POOL, fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += satPlain(A[i], B[i]) ? 1 : 0; do_not_optimize(s); } },
-    { op: 'obb.intersects', method: 'OBB.intersectsOBB', lib: 'three', calls: POOL, fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += tA[i].intersectsOBB(tB[i]) ? 1 : 0; do_not_optimize(s); } },
-    { op: 'obb.intersectRay', method: 'intersectRay', lib: 'raymath', calls: POOL, fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += ro.intersectRay(A[i], rays[i]); do_not_optimize(s); } },
-    { op: 'obb.intersectRay', method: 'OBB.intersectRay', lib: 'three', calls: POOL, fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += tA[i].intersectRay(tRays[i], hit) === null ? 0 : 1; do_not_optimize(s); } },
+    { op: 'obb.intersects', method: 'intersects', lib: 'raymath', calls: POOL, note: 'overlapping pairs (all 15 axes)',
+      fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += ro.intersects(A[i], B[i]) ? 1 : 0; do_not_optimize(s); } },
+    { op: 'obb.intersects', method: 'SAT without fix', lib: 'bench', calls: POOL,
+      fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += satPlain(A[i], B[i]) ? 1 : 0; do_not_optimize(s); } },
+    { op: 'obb.intersects', method: 'OBB.intersectsOBB', lib: 'three', calls: POOL,
+      fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += tA[i].intersectsOBB(tB[i]) ? 1 : 0; do_not_optimize(s); } },
+    { op: 'obb.intersectRay', method: 'intersectRay', lib: 'raymath', calls: POOL,
+      fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += ro.intersectRay(A[i], rays[i]); do_not_optimize(s); } },
+    { op: 'obb.intersectRay', method: 'OBB.intersectRay', lib: 'three', calls: POOL,
+      fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += tA[i].intersectRay(tRays[i], hit) === null ? 0 : 1; do_not_optimize(s); } },
   ];
 }
 

@@ -76,23 +76,40 @@ function speed(): SpeedCase[] {
   const out = new Float32Array(4), out3 = new Float32Array(3);
   const tq = new THREE.Quaternion(), tv = new THREE.Vector3();
   return [
-    { op: 'quat.multiply', method: 'multiply', lib: 'raymath', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) rq.multiply(out, A[i], B[i]); do_not_optimize(out); } },
-    { op: 'quat.multiply', method: 'quat.multiply', lib: 'gl-matrix', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) glQuat.multiply(out, A[i], B[i]); do_not_optimize(out); } },
-    { op: 'quat.multiply', method: 'Quaternion.multiplyQuaternions', lib: 'three', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) tq.multiplyQuaternions(tA[i], tB[i]); do_not_optimize(tq); } },
-    { op: 'quat.multiply', method: 'quat.multiply', lib: 'wgpu-matrix', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) wQuat.multiply(A[i], B[i], out); do_not_optimize(out); } },
-    { op: 'quat.slerp', method: 'slerp', lib: 'raymath', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) rq.slerp(out, A[i], B[i], T[i]); do_not_optimize(out); } },
-    { op: 'quat.slerp', method: 'nlerp', lib: 'raymath', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) rq.nlerp(out, A[i], B[i], T[i]); do_not_optimize(out); } },
-    { op: 'quat.slerp', method: 'quat.slerp', lib: 'gl-matrix', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) glQuat.slerp(out, A[i], B[i], T[i]); do_not_optimize(out); } },
-    { op: 'quat.slerp', method: 'Quaternion.slerpQuaternions', lib: 'three', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) tq.slerpQuaternions(tA[i], tB[i], T[i]); do_not_optimize(tq); } },
-    { op: 'quat.slerp', method: 'quat.slerp', lib: 'wgpu-matrix', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) wQuat.slerp(A[i], B[i], T[i], out); do_not_optimize(out); } },
-    { op: 'quat.slerp', method: 'slerp', lib: 'chapter', calls: POOL, fn: () => { let r: any; for (let i = 0; i < POOL; i++) r = chapter.slerp(cA[i], cB[i], T[i]); do_not_optimize(r); } },
-    { op: 'quat.slerp', method: 'slerp as printed', lib: 'bench', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) chapterPrintedSlerp(out, A[i], B[i], T[i]); do_not_optimize(out); } },
-    { op: 'quat.rotate', method: 'rotateVec3', lib: 'raymath', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) rq.rotateVec3(out3, A[i], V[i]); do_not_optimize(out3); } },
-    { op: 'quat.rotate', method: 'vec3.transformQuat', lib: 'gl-matrix', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) glVec3.transformQuat(out3, V[i], A[i]); do_not_optimize(out3); } },
-    { op: 'quat.rotate', method: 'Vector3.copy().applyQuaternion', lib: 'three', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) tv.copy(tV[i]).applyQuaternion(tA[i]); do_not_optimize(tv); } },
-    { op: 'quat.rotate', method: 'vec3.transformQuat', lib: 'wgpu-matrix', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) wVec3.transformQuat(V[i], A[i], out3); do_not_optimize(out3); } },
-    { op: 'quat.rotate', method: 'rotateVectorByQuaternion', lib: 'chapter', calls: POOL, fn: () => { let r: any; for (let i = 0; i < POOL; i++) r = chapter.rotateVectorByQuaternion(cV[i], cA[i]); do_not_optimize(r); } },
-    { op: 'quat.rotate', method: 'two products q·v·q̄', lib: 'bench', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) chapterTwoProductRotate(out3, V[i], A[i]); do_not_optimize(out3); } },
+    { op: 'quat.multiply', method: 'multiply', lib: 'raymath', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) rq.multiply(out, A[i], B[i]); do_not_optimize(out); } },
+    { op: 'quat.multiply', method: 'quat.multiply', lib: 'gl-matrix', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) glQuat.multiply(out, A[i], B[i]); do_not_optimize(out); } },
+    { op: 'quat.multiply', method: 'Quaternion.multiplyQuaternions', lib: 'three', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) tq.multiplyQuaternions(tA[i], tB[i]); do_not_optimize(tq); } },
+    { op: 'quat.multiply', method: 'quat.multiply', lib: 'wgpu-matrix', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) wQuat.multiply(A[i], B[i], out); do_not_optimize(out); } },
+    { op: 'quat.slerp', method: 'slerp', lib: 'raymath', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) rq.slerp(out, A[i], B[i], T[i]); do_not_optimize(out); } },
+    { op: 'quat.slerp', method: 'nlerp', lib: 'raymath', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) rq.nlerp(out, A[i], B[i], T[i]); do_not_optimize(out); } },
+    { op: 'quat.slerp', method: 'quat.slerp', lib: 'gl-matrix', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) glQuat.slerp(out, A[i], B[i], T[i]); do_not_optimize(out); } },
+    { op: 'quat.slerp', method: 'Quaternion.slerpQuaternions', lib: 'three', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) tq.slerpQuaternions(tA[i], tB[i], T[i]); do_not_optimize(tq); } },
+    { op: 'quat.slerp', method: 'quat.slerp', lib: 'wgpu-matrix', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) wQuat.slerp(A[i], B[i], T[i], out); do_not_optimize(out); } },
+    { op: 'quat.slerp', method: 'slerp', lib: 'chapter', calls: POOL,
+      fn: () => { let r: any; for (let i = 0; i < POOL; i++) r = chapter.slerp(cA[i], cB[i], T[i]); do_not_optimize(r); } },
+    { op: 'quat.slerp', method: 'slerp as printed', lib: 'bench', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) chapterPrintedSlerp(out, A[i], B[i], T[i]); do_not_optimize(out); } },
+    { op: 'quat.rotate', method: 'rotateVec3', lib: 'raymath', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) rq.rotateVec3(out3, A[i], V[i]); do_not_optimize(out3); } },
+    { op: 'quat.rotate', method: 'vec3.transformQuat', lib: 'gl-matrix', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) glVec3.transformQuat(out3, V[i], A[i]); do_not_optimize(out3); } },
+    { op: 'quat.rotate', method: 'Vector3.copy().applyQuaternion', lib: 'three', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) tv.copy(tV[i]).applyQuaternion(tA[i]); do_not_optimize(tv); } },
+    { op: 'quat.rotate', method: 'vec3.transformQuat', lib: 'wgpu-matrix', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) wVec3.transformQuat(V[i], A[i], out3); do_not_optimize(out3); } },
+    { op: 'quat.rotate', method: 'rotateVectorByQuaternion', lib: 'chapter', calls: POOL,
+      fn: () => { let r: any; for (let i = 0; i < POOL; i++) r = chapter.rotateVectorByQuaternion(cV[i], cA[i]); do_not_optimize(r); } },
+    { op: 'quat.rotate', method: 'two products q·v·q̄', lib: 'bench', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) chapterTwoProductRotate(out3, V[i], A[i]); do_not_optimize(out3); } },
   ];
 }
 
@@ -152,8 +169,10 @@ const tv = /*@__PURE__*/ new THREE.Vector3();
 const rotateMethods: [string, string, string, Rot][] = [
   ['raymath rotateVec3', 'raymath', 'rotateVec3', (v, q) => rq.rotateVec3(o3, q, v)],
   ['gl-matrix transformQuat', 'gl-matrix', 'vec3.transformQuat', (v, q) => glVec3.transformQuat(o3, v, q) as Float32Array],
-  ['three applyQuaternion', 'three', 'Vector3.copy().applyQuaternion', (v, q) => Float32Array.of(...tv.set(v[0], v[1], v[2]).applyQuaternion(tqa.set(q[0], q[1], q[2], q[3])).toArray())],
-  ['chapter rotateVectorByQuaternion', 'chapter', 'rotateVectorByQuaternion', (v, q) => Float32Array.from(chapter.rotateVectorByQuaternion(Array.from(v), toWXYZ(q)) as ArrayLike<number>)],
+  ['three applyQuaternion', 'three', 'Vector3.copy().applyQuaternion',
+    (v, q) => Float32Array.of(...tv.set(v[0], v[1], v[2]).applyQuaternion(tqa.set(q[0], q[1], q[2], q[3])).toArray())],
+  ['chapter rotateVectorByQuaternion', 'chapter', 'rotateVectorByQuaternion',
+    (v, q) => Float32Array.from(chapter.rotateVectorByQuaternion(Array.from(v), toWXYZ(q)) as ArrayLike<number>)],
   ['chapter two products (as printed)', 'bench', 'two products q·v·q̄', (v, q) => chapterTwoProductRotate(o3, v, q)],
 ];
 
@@ -173,7 +192,8 @@ function accuracy(opts: AccuracyOptions): Accuracy[] {
   const rotInputs: [string, [Float32Array, Float32Array][]][] = [
     ['random', Array.from({ length: opts.n }, () => [rng.vec3(-10, 10), rng.quat()])],
     ['near identity (angle < 1e-4)', Array.from({ length: opts.n }, () => [rng.vec3(-10, 10), near(rng, Float32Array.of(0, 0, 0, 1), rng.range(0, 1e-4))])],
-    ['huge vectors (1e30)', Array.from({ length: opts.n }, () => [Float32Array.of(rng.logMagnitude(29, 30), rng.logMagnitude(29, 30), rng.logMagnitude(29, 30)), rng.quat()])],
+    ['huge vectors (1e30)', Array.from({ length: opts.n },
+      () => [Float32Array.of(rng.logMagnitude(29, 30), rng.logMagnitude(29, 30), rng.logMagnitude(29, 30)), rng.quat()])],
   ];
   for (const [regime, inputs] of rotInputs) {
     const want = inputs.map(([v, q]) => rotateByQuatOracle(v, normalize4(q)));

@@ -46,7 +46,8 @@ interface Ray { origin: Float32Array; direction: Float32Array; tMax: number }
 /** The benchmark's data: everything in one arena, plus ordinary copies for the copy-in/out case. */
 export function setup() {
   const rng = new Rng(1414);
-  const arena = rs.createArena(3 * POINTS * 4 + 6 * BOXES * 2 + 6 * (RAY_BOXES[0] + RAY_BOXES[1]) + 2 * (RAY_BOXES[0] + RAY_BOXES[1]) + 6 * CULL + CULL / 4 + 4096);
+  const arena = rs.createArena(3 * POINTS * 4 + 6 * BOXES * 2 + 6 * (RAY_BOXES[0] + RAY_BOXES[1]) +
+    2 * (RAY_BOXES[0] + RAY_BOXES[1]) + 6 * CULL + CULL / 4 + 4096);
   const points = arena.alloc(3 * POINTS), pointsOut = arena.alloc(3 * POINTS);
   for (let i = 0; i < points.length; i++) points[i] = rng.range(-10, 10);
   const userPoints = Float32Array.from(points), userOut = new Float32Array(3 * POINTS);
@@ -80,17 +81,25 @@ export interface Pair { op: string; elements: number; js: () => void; simd: () =
 export function pairs(d: Data): Pair[] {
   const { points, pointsOut, boxes, boxesOut, affine, projective, rays } = d;
   const out: Pair[] = [
-    { op: 'simd.transformPoints affine 10^4', elements: POINTS, js: () => { rb.transformPoints(pointsOut, points, affine); do_not_optimize(pointsOut); }, simd: () => { rs.transformPoints(pointsOut, points, affine); do_not_optimize(pointsOut); } },
-    { op: 'simd.transformPoints projective 10^4', elements: POINTS, js: () => { rb.transformPoints(pointsOut, points, projective); do_not_optimize(pointsOut); }, simd: () => { rs.transformPoints(pointsOut, points, projective); do_not_optimize(pointsOut); } },
-    { op: 'simd.transformBoxes affine 10^4', elements: BOXES, js: () => { rb.transformBoxes(boxesOut, boxes, affine); do_not_optimize(boxesOut); }, simd: () => { rs.transformBoxes(boxesOut, boxes, affine); do_not_optimize(boxesOut); } },
-    { op: 'simd.cullBoxes 10^4 boxes', elements: CULL, js: () => { do_not_optimize(rb.cullBoxes(d.mask, d.frustum, d.cullBoxes)); }, simd: () => { do_not_optimize(rs.cullBoxes(d.mask, d.frustum, d.cullBoxes)); } },
+    { op: 'simd.transformPoints affine 10^4', elements: POINTS, js: () => { rb.transformPoints(pointsOut, points, affine); do_not_optimize(pointsOut); },
+      simd: () => { rs.transformPoints(pointsOut, points, affine); do_not_optimize(pointsOut); } },
+    { op: 'simd.transformPoints projective 10^4', elements: POINTS,
+      js: () => { rb.transformPoints(pointsOut, points, projective); do_not_optimize(pointsOut); },
+      simd: () => { rs.transformPoints(pointsOut, points, projective); do_not_optimize(pointsOut); } },
+    { op: 'simd.transformBoxes affine 10^4', elements: BOXES, js: () => { rb.transformBoxes(boxesOut, boxes, affine); do_not_optimize(boxesOut); },
+      simd: () => { rs.transformBoxes(boxesOut, boxes, affine); do_not_optimize(boxesOut); } },
+    { op: 'simd.cullBoxes 10^4 boxes', elements: CULL, js: () => { do_not_optimize(rb.cullBoxes(d.mask, d.frustum, d.cullBoxes)); },
+      simd: () => { do_not_optimize(rs.cullBoxes(d.mask, d.frustum, d.cullBoxes)); } },
   ];
   for (const s of d.scenes) {
     const label = s.n === 1000 ? '10^3' : '10^5';
     const fixed = rays[0];
     let k = 0, j = 0;
-    out.push({ op: `simd.intersectRayBoxes ${label} boxes, one fixed ray`, elements: s.n, js: () => { do_not_optimize(rb.intersectRayBoxes(s.t, fixed, s.boxes)); }, simd: () => { do_not_optimize(rs.intersectRayBoxes(s.t, fixed, s.boxes)); } });
-    out.push({ op: `simd.intersectRayBoxes ${label} boxes, rays changing`, elements: s.n, js: () => { k = (k + 1) & (RAYS - 1); do_not_optimize(rb.intersectRayBoxes(s.t, rays[k], s.boxes)); }, simd: () => { j = (j + 1) & (RAYS - 1); do_not_optimize(rs.intersectRayBoxes(s.t, rays[j], s.boxes)); } });
+    out.push({ op: `simd.intersectRayBoxes ${label} boxes, one fixed ray`, elements: s.n,
+      js: () => { do_not_optimize(rb.intersectRayBoxes(s.t, fixed, s.boxes)); }, simd: () => { do_not_optimize(rs.intersectRayBoxes(s.t, fixed, s.boxes)); } });
+    out.push({ op: `simd.intersectRayBoxes ${label} boxes, rays changing`, elements: s.n,
+      js: () => { k = (k + 1) & (RAYS - 1); do_not_optimize(rb.intersectRayBoxes(s.t, rays[k], s.boxes)); },
+      simd: () => { j = (j + 1) & (RAYS - 1); do_not_optimize(rs.intersectRayBoxes(s.t, rays[j], s.boxes)); } });
   }
   return out;
 }
@@ -132,7 +141,8 @@ function speed(): SpeedCase[] {
       do_not_optimize(pointsOut);
     } });
   }
-  cases.push({ op: 'simd.transformPoints affine 10^4', method: 'simd.transformPoints + copy in/out', lib: 'raymath', calls: POINTS, note: "the caller's own arrays copied into the arena and back", fn: () => {
+  cases.push({ op: 'simd.transformPoints affine 10^4', method: 'simd.transformPoints + copy in/out', lib: 'raymath', calls: POINTS,
+    note: "the caller's own arrays copied into the arena and back", fn: () => {
     points.set(userPoints);
     rs.transformPoints(pointsOut, points, affine);
     userOut.set(pointsOut);
@@ -150,11 +160,13 @@ function speed(): SpeedCase[] {
   // three: Ray.intersectBox over Box3 objects (its own layout), rays changing, 10^3 boxes
   const s0 = d.scenes[0];
   const tBoxes: any[] = [];
-  for (let i = 0; i < s0.n; i++) tBoxes.push(new THREE.Box3(new THREE.Vector3().fromArray(s0.boxes, 6 * i), new THREE.Vector3().fromArray(s0.boxes, 6 * i + 3)));
+  for (let i = 0; i < s0.n; i++) tBoxes.push(new THREE.Box3(new THREE.Vector3().fromArray(s0.boxes, 6 * i),
+    new THREE.Vector3().fromArray(s0.boxes, 6 * i + 3)));
   const tRays = d.rays.map((r) => new THREE.Ray(new THREE.Vector3().fromArray(r.origin), new THREE.Vector3().fromArray(r.direction)));
   const hit = new THREE.Vector3();
   let k = 0;
-  cases.push({ op: 'simd.intersectRayBoxes 10^3 boxes, rays changing', method: 'Ray.intersectBox loop', lib: 'three', calls: s0.n, note: 'Box3 objects', fn: () => {
+  cases.push({ op: 'simd.intersectRayBoxes 10^3 boxes, rays changing', method: 'Ray.intersectBox loop', lib: 'three', calls: s0.n,
+    note: 'Box3 objects', fn: () => {
     k = (k + 1) & (RAYS - 1);
     const r = tRays[k];
     let hits = 0;
@@ -164,8 +176,10 @@ function speed(): SpeedCase[] {
   // the threshold: small batches, where the call and its setup weigh most
   for (const n of SMALL) {
     const op = `simd.transformPoints affine, ${n} points`;
-    cases.push({ op, method: 'simd.transformPoints', lib: 'raymath', calls: n, note: 'arena arrays, SIMD at any size', fn: () => { rs.transformPoints(pointsOut, points, affine, n); do_not_optimize(pointsOut); } });
-    cases.push({ op, method: 'batch.transformPoints', lib: 'raymath', calls: n, fn: () => { rb.transformPoints(pointsOut, points, affine, n); do_not_optimize(pointsOut); } });
+    cases.push({ op, method: 'simd.transformPoints', lib: 'raymath', calls: n, note: 'arena arrays, SIMD at any size',
+      fn: () => { rs.transformPoints(pointsOut, points, affine, n); do_not_optimize(pointsOut); } });
+    cases.push({ op, method: 'batch.transformPoints', lib: 'raymath', calls: n,
+      fn: () => { rb.transformPoints(pointsOut, points, affine, n); do_not_optimize(pointsOut); } });
   }
   return cases;
 }
@@ -191,7 +205,8 @@ export async function processSpread(processes: number, log: (s: string) => void)
   const { buildSync } = await import('esbuild');
   const child = join(root, 'dist', 'simd-child.mjs');
   mkdirSync(dirname(child), { recursive: true });
-  buildSync({ entryPoints: [join(root, 'bench', 'simd-child.ts')], bundle: true, platform: 'node', format: 'esm', packages: 'external', outfile: child, logLevel: 'warning' });
+  buildSync({ entryPoints: [join(root, 'bench', 'simd-child.ts')], bundle: true, platform: 'node', format: 'esm', packages: 'external',
+    outfile: child, logLevel: 'warning' });
   const rows = new Map<string, ProcessSpread>();
   for (let p = 0; p < processes; p++) {
     const r = spawnSync(process.execPath, ['--no-wasm-dynamic-tiering', child], { cwd: root, encoding: 'utf8' });

@@ -242,7 +242,8 @@ export function speedTable(results: readonly CaseResult[], targets: readonly Tar
   for (const f of fastestPeers(results)) {
     if (!f.peer) continue;
     lines.push(
-      `  ${pad(f.op, 24)} ${pad(f.raymath.method, 26)} ${pad(fmtNs(f.raymath.median), 11)} vs ${pad(`${f.peer.lib} ${f.peer.method}`, 44)} ${pad(fmtNs(f.peer.median), 11)} ${f.ratio === null ? '' : `${f.ratio.toFixed(2)}×`}`,
+      `  ${pad(f.op, 24)} ${pad(f.raymath.method, 26)} ${pad(fmtNs(f.raymath.median), 11)} ` +
+        `vs ${pad(`${f.peer.lib} ${f.peer.method}`, 44)} ${pad(fmtNs(f.peer.median), 11)} ${f.ratio === null ? '' : `${f.ratio.toFixed(2)}×`}`,
     );
   }
   lines.push('');
@@ -250,7 +251,8 @@ export function speedTable(results: readonly CaseResult[], targets: readonly Tar
   for (const t of targets) {
     const mark = t.pass === null ? 'not measured ' : t.pass ? 'met          ' : 'target missed';
     lines.push(
-      `  [${mark}] ${pad(t.label, 52)} ${t.ratio === null ? '' : `${t.ratio.toFixed(2)}× (target ≤ ${t.max}×, run spread ±${((t.spread ?? 0) * 50).toFixed(0)}%)`}`,
+      `  [${mark}] ${pad(t.label, 52)} ` +
+        `${t.ratio === null ? '' : `${t.ratio.toFixed(2)}× (target ≤ ${t.max}×, run spread ±${((t.spread ?? 0) * 50).toFixed(0)}%)`}`,
     );
   }
   return lines.join('\n');

@@ -29,7 +29,8 @@ interface RayIn {
 }
 
 const tRay = /*@__PURE__*/ new THREE.Ray();
-const tA = /*@__PURE__*/ new THREE.Vector3(), tB = /*@__PURE__*/ new THREE.Vector3(), tC = /*@__PURE__*/ new THREE.Vector3(), tHit = /*@__PURE__*/ new THREE.Vector3();
+const tA = /*@__PURE__*/ new THREE.Vector3(), tB = /*@__PURE__*/ new THREE.Vector3(), tC = /*@__PURE__*/ new THREE.Vector3(),
+  tHit = /*@__PURE__*/ new THREE.Vector3();
 
 /** three's Ray.intersectTriangle (both sides) as a distance: |hit − origin| / |direction|, Infinity on a miss. */
 export function threeIntersect(ray: RayIn, a: ArrayLike<number>, b: ArrayLike<number>, c: ArrayLike<number>): number {
@@ -41,7 +42,8 @@ export function threeIntersect(ray: RayIn, a: ArrayLike<number>, b: ArrayLike<nu
   return hit.distanceTo(tRay.origin) / tRay.direction.length();
 }
 
-type Method = [name: string, lib: 'raymath' | 'three', timed: string, f: (ray: RayIn, a: ArrayLike<number>, b: ArrayLike<number>, c: ArrayLike<number>) => number];
+type Method = [name: string, lib: 'raymath' | 'three', timed: string,
+  f: (ray: RayIn, a: ArrayLike<number>, b: ArrayLike<number>, c: ArrayLike<number>) => number];
 const bary = new Float64Array(3);
 export const TRIANGLE_METHODS: Method[] = [
   ['raymath intersectRay (watertight)', 'raymath', 'intersectRay', (r, a, b, c) => rt.intersectRay(r, a, b, c, bary)],
@@ -83,7 +85,8 @@ function accuracy(opts: AccuracyOptions): Accuracy[] {
         const rate = new Rate();
         const { leaks, decided } = countLeaks(mesh, rs, ex, f);
         rate.samples = decided; rate.wrong = leaks;
-        rows.push(rate.summary(WATERTIGHT, method, lib, `${name}, at ${kind === 'vertex' ? 'vertices' : 'edges'}`, 'leak rate: rays the exact oracle says meet the closed surface at a shared edge/vertex that miss every triangle there'));
+        rows.push(rate.summary(WATERTIGHT, method, lib, `${name}, at ${kind === 'vertex' ? 'vertices' : 'edges'}`,
+          'leak rate: rays the exact oracle says meet the closed surface at a shared edge/vertex that miss every triangle there'));
       }
     }
   }
@@ -190,16 +193,27 @@ function speed(): SpeedCase[] {
   // cost three's loop (which hands its result object to do_not_optimize) does not pay
   const OP = 'triangle.intersectRay', MESH = 'mesh nearest hit (10^5 triangles)';
   return [
-    { op: OP, method: 'intersectRay', lib: 'raymath', calls: POOL, fn: () => { let s = 0; for (let i = 0; i < POOL; i++) { const c = C[i]; s += rt.intersectRay(c, c.a, c.b, c.c, out); } do_not_optimize(s); } },
-    { op: OP, method: 'intersectRayFrontFace', lib: 'raymath', calls: POOL, fn: () => { let s = 0; for (let i = 0; i < POOL; i++) { const c = C[i]; s += rt.intersectRayFrontFace(c, c.a, c.b, c.c, out); } do_not_optimize(s); } },
-    { op: OP, method: 'Ray.intersectTriangle', lib: 'three', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) { const v = tv[i]; do_not_optimize(tRays[i].intersectTriangle(v[0], v[1], v[2], false, target)); } } },
-    { op: OP, method: 'intersectRayMollerTrumbore', lib: 'raymath', calls: POOL, fn: () => { let s = 0; for (let i = 0; i < POOL; i++) { const c = C[i]; s += rt.intersectRayMollerTrumbore(c, c.a, c.b, c.c, out); } do_not_optimize(s); } },
-    { op: OP, method: 'read the inputs only (Float32Array)', lib: 'bench', calls: POOL, note: 'floor: no test arithmetic', fn: () => { let s = 0; for (let i = 0; i < POOL; i++) { const c = C[i]; s += readRayTriangleInputs(c, c.a, c.b, c.c); } do_not_optimize(s); } },
-    { op: OP, method: 'read the inputs only (three objects)', lib: 'bench', calls: POOL, note: 'floor: no test arithmetic', fn: () => { let s = 0; for (let i = 0; i < POOL; i++) { const v = tv[i]; s += readThreeRayTriangleInputs(tRays[i], v[0], v[1], v[2]); } do_not_optimize(s); } },
-    { op: MESH, method: 'batch.intersectRayTriangles', lib: 'raymath', calls: n, note: `${n} triangles, ns per triangle`, fn: () => { do_not_optimize(rb.intersectRayTriangles(hit, ray, P, I)); } },
+    { op: OP, method: 'intersectRay', lib: 'raymath', calls: POOL,
+      fn: () => { let s = 0; for (let i = 0; i < POOL; i++) { const c = C[i]; s += rt.intersectRay(c, c.a, c.b, c.c, out); } do_not_optimize(s); } },
+    { op: OP, method: 'intersectRayFrontFace', lib: 'raymath', calls: POOL,
+      fn: () => { let s = 0; for (let i = 0; i < POOL; i++) { const c = C[i]; s += rt.intersectRayFrontFace(c, c.a, c.b, c.c, out); } do_not_optimize(s); } },
+    { op: OP, method: 'Ray.intersectTriangle', lib: 'three', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) { const v = tv[i]; do_not_optimize(tRays[i].intersectTriangle(v[0], v[1], v[2], false, target)); } } },
+    { op: OP, method: 'intersectRayMollerTrumbore', lib: 'raymath', calls: POOL,
+      fn: () => { let s = 0; for (let i = 0; i < POOL; i++) { const c = C[i]; s += rt.intersectRayMollerTrumbore(c, c.a, c.b, c.c,
+      out); } do_not_optimize(s); } },
+    { op: OP, method: 'read the inputs only (Float32Array)', lib: 'bench', calls: POOL, note: 'floor: no test arithmetic',
+      fn: () => { let s = 0; for (let i = 0; i < POOL; i++) { const c = C[i]; s += readRayTriangleInputs(c, c.a, c.b, c.c); } do_not_optimize(s); } },
+    { op: OP, method: 'read the inputs only (three objects)', lib: 'bench', calls: POOL, note: 'floor: no test arithmetic',
+      fn: () => { let s = 0; for (let i = 0; i < POOL; i++) { const v = tv[i]; s += readThreeRayTriangleInputs(tRays[i], v[0], v[1],
+      v[2]); } do_not_optimize(s); } },
+    { op: MESH, method: 'batch.intersectRayTriangles', lib: 'raymath', calls: n, note: `${n} triangles, ns per triangle`,
+      fn: () => { do_not_optimize(rb.intersectRayTriangles(hit, ray, P, I)); } },
     { op: MESH, method: 'Ray.intersectTriangle loop', lib: 'three', calls: n, fn: () => { do_not_optimize(threeMesh()); } },
-    { op: MESH, method: 'batch.intersectRayBoxes (triangle boxes)', lib: 'raymath', calls: n, note: 'the box test per element a broad phase pays instead', fn: () => { do_not_optimize(rb.intersectRayBoxes(boxT, ray, boxes)); } },
-    { op: 'triangle.closestPoint', method: 'closestPoint', lib: 'raymath', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) { const c = C[i]; rt.closestPoint(out, c.origin, c.a, c.b, c.c); } do_not_optimize(out); } },
+    { op: MESH, method: 'batch.intersectRayBoxes (triangle boxes)', lib: 'raymath', calls: n, note: 'the box test per element a broad phase pays instead',
+      fn: () => { do_not_optimize(rb.intersectRayBoxes(boxT, ray, boxes)); } },
+    { op: 'triangle.closestPoint', method: 'closestPoint', lib: 'raymath', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) { const c = C[i]; rt.closestPoint(out, c.origin, c.a, c.b, c.c); } do_not_optimize(out); } },
   ];
 }
 

@@ -34,28 +34,46 @@ function speed(): SpeedCase[] {
   const tOut = new THREE.Vector3();
   const cases: SpeedCase[] = [
     // dot
-    { op: 'vec3.dot', method: 'dot', lib: 'raymath', calls: POOL, fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += rv.dot(A[i], B[i]); do_not_optimize(s); } },
-    { op: 'vec3.dot', method: 'vec3.dot', lib: 'gl-matrix', calls: POOL, fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += glVec3.dot(A[i], B[i]); do_not_optimize(s); } },
-    { op: 'vec3.dot', method: 'Vector3.dot', lib: 'three', calls: POOL, fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += tA[i].dot(tB[i]); do_not_optimize(s); } },
-    { op: 'vec3.dot', method: 'vec3.dot', lib: 'wgpu-matrix', calls: POOL, fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += wVec3.dot(A[i], B[i]); do_not_optimize(s); } },
+    { op: 'vec3.dot', method: 'dot', lib: 'raymath', calls: POOL,
+      fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += rv.dot(A[i], B[i]); do_not_optimize(s); } },
+    { op: 'vec3.dot', method: 'vec3.dot', lib: 'gl-matrix', calls: POOL,
+      fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += glVec3.dot(A[i], B[i]); do_not_optimize(s); } },
+    { op: 'vec3.dot', method: 'Vector3.dot', lib: 'three', calls: POOL,
+      fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += tA[i].dot(tB[i]); do_not_optimize(s); } },
+    { op: 'vec3.dot', method: 'vec3.dot', lib: 'wgpu-matrix', calls: POOL,
+      fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += wVec3.dot(A[i], B[i]); do_not_optimize(s); } },
     // cross
-    { op: 'vec3.cross', method: 'cross', lib: 'raymath', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) rv.cross(out, A[i], B[i]); do_not_optimize(out); } },
-    { op: 'vec3.cross', method: 'vec3.cross', lib: 'gl-matrix', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) glVec3.cross(out, A[i], B[i]); do_not_optimize(out); } },
-    { op: 'vec3.cross', method: 'Vector3.crossVectors', lib: 'three', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) tOut.crossVectors(tA[i], tB[i]); do_not_optimize(tOut); } },
-    { op: 'vec3.cross', method: 'vec3.cross', lib: 'wgpu-matrix', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) wVec3.cross(A[i], B[i], out); do_not_optimize(out); } },
+    { op: 'vec3.cross', method: 'cross', lib: 'raymath', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) rv.cross(out, A[i], B[i]); do_not_optimize(out); } },
+    { op: 'vec3.cross', method: 'vec3.cross', lib: 'gl-matrix', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) glVec3.cross(out, A[i], B[i]); do_not_optimize(out); } },
+    { op: 'vec3.cross', method: 'Vector3.crossVectors', lib: 'three', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) tOut.crossVectors(tA[i], tB[i]); do_not_optimize(tOut); } },
+    { op: 'vec3.cross', method: 'vec3.cross', lib: 'wgpu-matrix', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) wVec3.cross(A[i], B[i], out); do_not_optimize(out); } },
     // normalize (three normalizes in place: copy + normalize is its idiom for out-of-place)
-    { op: 'vec3.normalize', method: 'normalize', lib: 'raymath', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) rv.normalize(out, A[i]); do_not_optimize(out); } },
-    { op: 'vec3.normalize', method: 'vec3.normalize', lib: 'gl-matrix', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) glVec3.normalize(out, A[i]); do_not_optimize(out); } },
-    { op: 'vec3.normalize', method: 'Vector3.copy().normalize', lib: 'three', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) tOut.copy(tA[i]).normalize(); do_not_optimize(tOut); } },
-    { op: 'vec3.normalize', method: 'vec3.normalize', lib: 'wgpu-matrix', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) wVec3.normalize(A[i], out); do_not_optimize(out); } },
+    { op: 'vec3.normalize', method: 'normalize', lib: 'raymath', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) rv.normalize(out, A[i]); do_not_optimize(out); } },
+    { op: 'vec3.normalize', method: 'vec3.normalize', lib: 'gl-matrix', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) glVec3.normalize(out, A[i]); do_not_optimize(out); } },
+    { op: 'vec3.normalize', method: 'Vector3.copy().normalize', lib: 'three', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) tOut.copy(tA[i]).normalize(); do_not_optimize(tOut); } },
+    { op: 'vec3.normalize', method: 'vec3.normalize', lib: 'wgpu-matrix', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) wVec3.normalize(A[i], out); do_not_optimize(out); } },
     // point transform by a 4×4 (divide by w)
-    { op: 'vec3.transformPoint', method: 'transformPoint', lib: 'raymath', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) rv.transformPoint(out, A[i], M[i]); do_not_optimize(out); } },
-    { op: 'vec3.transformPoint', method: 'vec3.transformMat4', lib: 'gl-matrix', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) glVec3.transformMat4(out, A[i], M[i]); do_not_optimize(out); } },
-    { op: 'vec3.transformPoint', method: 'Vector3.copy().applyMatrix4', lib: 'three', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) tOut.copy(tA[i]).applyMatrix4(tM[i]); do_not_optimize(tOut); } },
-    { op: 'vec3.transformPoint', method: 'vec3.transformMat4', lib: 'wgpu-matrix', calls: POOL, fn: () => { for (let i = 0; i < POOL; i++) wVec3.transformMat4(A[i], M[i], out); do_not_optimize(out); } },
+    { op: 'vec3.transformPoint', method: 'transformPoint', lib: 'raymath', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) rv.transformPoint(out, A[i], M[i]); do_not_optimize(out); } },
+    { op: 'vec3.transformPoint', method: 'vec3.transformMat4', lib: 'gl-matrix', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) glVec3.transformMat4(out, A[i], M[i]); do_not_optimize(out); } },
+    { op: 'vec3.transformPoint', method: 'Vector3.copy().applyMatrix4', lib: 'three', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) tOut.copy(tA[i]).applyMatrix4(tM[i]); do_not_optimize(tOut); } },
+    { op: 'vec3.transformPoint', method: 'vec3.transformMat4', lib: 'wgpu-matrix', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) wVec3.transformMat4(A[i], M[i], out); do_not_optimize(out); } },
     // the chapter's own functions allocate their results
-    { op: 'vec3.cross', method: 'crossProduct', lib: 'chapter', calls: POOL, fn: () => { let r: any; for (let i = 0; i < POOL; i++) r = chapter.crossProduct(A[i], B[i]); do_not_optimize(r); } },
-    { op: 'vec3.normalize', method: 'normalize', lib: 'chapter', calls: POOL, fn: () => { let r: any; for (let i = 0; i < POOL; i++) r = chapter.normalize(A[i]); do_not_optimize(r); } },
+    { op: 'vec3.cross', method: 'crossProduct', lib: 'chapter', calls: POOL,
+      fn: () => { let r: any; for (let i = 0; i < POOL; i++) r = chapter.crossProduct(A[i], B[i]); do_not_optimize(r); } },
+    { op: 'vec3.normalize', method: 'normalize', lib: 'chapter', calls: POOL,
+      fn: () => { let r: any; for (let i = 0; i < POOL; i++) r = chapter.normalize(A[i]); do_not_optimize(r); } },
   ];
   return cases;
 }
@@ -117,8 +135,12 @@ function accuracy(opts: AccuracyOptions): Accuracy[] {
   const mk = (f: () => [Float32Array, Float32Array]) => Array.from({ length: opts.n }, f);
   pairs.push(['random', mk(() => [rng.vec3(-10, 10), rng.vec3(-10, 10)])]);
   pairs.push(['nearly parallel', nearParallelPairs(rng, opts.n)]);
-  pairs.push(['tiny (1e-30…1e-20)', mk(() => [Float32Array.of(rng.logMagnitude(-30, -20), rng.logMagnitude(-30, -20), rng.logMagnitude(-30, -20)), Float32Array.of(rng.logMagnitude(-30, -20), rng.logMagnitude(-30, -20), rng.logMagnitude(-30, -20))])]);
-  pairs.push(['huge (1e15…1e19)', mk(() => [Float32Array.of(rng.logMagnitude(15, 19), rng.logMagnitude(15, 19), rng.logMagnitude(15, 19)), Float32Array.of(rng.logMagnitude(15, 19), rng.logMagnitude(15, 19), rng.logMagnitude(15, 19))])]);
+  pairs.push(['tiny (1e-30…1e-20)',
+    mk(() => [Float32Array.of(rng.logMagnitude(-30, -20), rng.logMagnitude(-30, -20), rng.logMagnitude(-30, -20)),
+    Float32Array.of(rng.logMagnitude(-30, -20), rng.logMagnitude(-30, -20), rng.logMagnitude(-30, -20))])]);
+  pairs.push(['huge (1e15…1e19)',
+    mk(() => [Float32Array.of(rng.logMagnitude(15, 19), rng.logMagnitude(15, 19), rng.logMagnitude(15, 19)),
+    Float32Array.of(rng.logMagnitude(15, 19), rng.logMagnitude(15, 19), rng.logMagnitude(15, 19))])]);
   for (const [regime, inputs] of pairs) {
     const want = inputs.map(([a, b]) => crossExact(a, b));
     for (const [method, lib, f] of crossMethods) {
@@ -150,7 +172,11 @@ export const vec3Family: Family = {
   speed,
   accuracy,
   chart: [
-    ...normalizeMethods.map(([method, lib]) => ({ family: FAMILY_NORMALIZE, method, time: { op: 'vec3.normalize', lib: lib as any, method: lib === 'raymath' || lib === 'chapter' ? 'normalize' : lib === 'three' ? 'Vector3.copy().normalize' : 'vec3.normalize' } })),
-    ...crossMethods.map(([method, lib]) => ({ family: FAMILY_CROSS, method, time: { op: 'vec3.cross', lib: lib as any, method: lib === 'raymath' ? 'cross' : lib === 'chapter' ? 'crossProduct' : lib === 'three' ? 'Vector3.crossVectors' : 'vec3.cross' } })),
+    ...normalizeMethods.map(([method, lib]) => ({ family: FAMILY_NORMALIZE, method,
+      time: { op: 'vec3.normalize', lib: lib as any,
+      method: lib === 'raymath' || lib === 'chapter' ? 'normalize' : lib === 'three' ? 'Vector3.copy().normalize' : 'vec3.normalize' } })),
+    ...crossMethods.map(([method, lib]) => ({ family: FAMILY_CROSS, method,
+      time: { op: 'vec3.cross', lib: lib as any,
+      method: lib === 'raymath' ? 'cross' : lib === 'chapter' ? 'crossProduct' : lib === 'three' ? 'Vector3.crossVectors' : 'vec3.cross' } })),
   ],
 };

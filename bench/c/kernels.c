@@ -176,7 +176,8 @@ int main(void) {
   TIME("intersectRayBoxes 10^3 boxes, one fixed ray", 20000, 1000, sink = ray_boxes(t, scene, rays[0], rays[0] + 3, INFINITY, 1000));
   TIME("intersectRayBoxes 10^3 boxes, rays changing", 20000, 1000, k = (k + 1) & (RAYS - 1); sink = ray_boxes(t, scene, rays[k], rays[k] + 3, INFINITY, 1000));
   TIME("intersectRayBoxes 10^5 boxes, one fixed ray", 200, 100000, sink = ray_boxes(t, scene, rays[0], rays[0] + 3, INFINITY, 100000));
-  TIME("intersectRayBoxes 10^5 boxes, rays changing", 200, 100000, k = (k + 1) & (RAYS - 1); sink = ray_boxes(t, scene, rays[k], rays[k] + 3, INFINITY, 100000));
+  TIME("intersectRayBoxes 10^5 boxes, rays changing", 200, 100000,
+       k = (k + 1) & (RAYS - 1); sink = ray_boxes(t, scene, rays[k], rays[k] + 3, INFINITY, 100000));
   TIME("cullBoxes 10^4 boxes", 2000, BOXES, sink = cull_boxes(mask, planes, cb, BOXES));
   printf("}\n");
   free(mask); free(cb);
