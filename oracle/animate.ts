@@ -170,7 +170,8 @@ export function unionOfKeyBoxes(k0: TRS, k1: TRS, points: V3[]): Box {
 export function qmul(a: ArrayLike<number>, b: ArrayLike<number>): Q4 {
   const [ax, ay, az, aw] = [a[0], a[1], a[2], a[3]];
   const [bx, by, bz, bw] = [b[0], b[1], b[2], b[3]];
-  return [aw * bx + ax * bw + ay * bz - az * by, aw * by + ay * bw + az * bx - ax * bz, aw * bz + az * bw + ax * by - ay * bx, aw * bw - ax * bx - ay * by - az * bz];
+  return [aw * bx + ax * bw + ay * bz - az * by, aw * by + ay * bw + az * bx - ax * bz, aw * bz + az * bw + ax * by - ay * bx,
+    aw * bw - ax * bx - ay * by - az * bz];
 }
 
 /** Unit quaternion of a rotation by `angle` radians about the unit `axis`. */

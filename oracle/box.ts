@@ -49,7 +49,10 @@ export function transformBox8(box: { min: ArrayLike<number>; max: ArrayLike<numb
   return { min, max, unbounded: !(pos === 8 || neg === 8), empty };
 }
 
-/** A float32 column-major affine matrix T·R·S: random unit-quaternion rotation, scale in ±[0.1, 10] (negative = mirror when `mirror`), translation in [−20, 20]. */
+/**
+ * A float32 column-major affine matrix T·R·S: random unit-quaternion rotation, scale in ±[0.1, 10]
+ * (negative = mirror when `mirror`), translation in [−20, 20].
+ */
 export function randomAffine(rng: Rng, mirror = false): Float32Array {
   const [x, y, z, w] = rng.quat();
   const s = [0, 1, 2].map(() => Math.pow(10, rng.range(-1, 1)) * (mirror && rng.next() < 0.5 ? -1 : 1));
@@ -135,13 +138,16 @@ function affineFrom(rng: Rng, draw: () => number, zeros = 0.15): Float32Array {
  * in each regime: rotations·scales of ordinary boxes; magnitudes 2^±60; the whole float32 range
  * (bounds beyond it, subnormal products); subnormal boxes and translations; cancellation (the
  * translation the negated float32 nearest the sum of one bound's terms, so that bound is
- * near 0 from terms up to 2^40 times larger); bounds within a rounding of ±2^k; bounds within 2^-50 of a float32; a large term absorbing a small one, then cancelled; exact maps (signed axis permutations, powers of 2,
+ * near 0 from terms up to 2^40 times larger); bounds within a rounding of ±2^k; bounds within
+ * 2^-50 of a float32; a large term absorbing a small one, then cancelled; exact maps (signed
+ * axis permutations, powers of 2,
  * integer translations) of boxes with few significant bits.
  */
 export function tightBoxCases(seed: number, n: number): TightCase[] {
   const rng = new Rng(seed);
   const out: TightCase[] = [];
-  const regimes = ['rotation·scale', 'magnitudes 2^±60', 'whole float32 range', 'subnormal', 'cancellation', 'near ±2^k', 'within 2^-50 of a float32', 'absorbed then cancelled', 'exact maps'];
+  const regimes = ['rotation·scale', 'magnitudes 2^±60', 'whole float32 range', 'subnormal', 'cancellation', 'near ±2^k', 'within 2^-50 of a float32',
+    'absorbed then cancelled', 'exact maps'];
   for (let i = 0; i < n; i++) {
     const regime = regimes[i % regimes.length];
     let box: { min: Float32Array; max: Float32Array }, m: Float32Array;

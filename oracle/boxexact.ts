@@ -136,7 +136,8 @@ export function checkContainment(stored: BoxIn, box: BoxIn, m: ArrayLike<number>
  * affine image from {@link checkContainment}): some t in [0, tMax] puts origin + t·direction in
  * the closed box. Ray fields finite except tMax (may be Infinity).
  */
-export function exactRayHitsScaledBox(min: bigint[], max: bigint[], scale: bigint, origin: ArrayLike<number>, direction: ArrayLike<number>, tMax: number): boolean {
+export function exactRayHitsScaledBox(min: bigint[], max: bigint[], scale: bigint, origin: ArrayLike<number>,
+  direction: ArrayLike<number>, tMax: number): boolean {
   // bring the box to a scale that also covers the ray
   useScaleFor(origin, direction, [tMax]);
   if (S < scale) S = scale;

@@ -228,7 +228,8 @@ export function closestPointOracle(box: Box, p: ArrayLike<number>): number[] {
  * every side (negative pad shrinks it), from a slab test in the box frame; Infinity on a miss.
  * 0 when the origin is inside. `inv`: the rotation's inverse, if already known.
  */
-export function rayEntryOracle(box: Box, origin: ArrayLike<number>, direction: ArrayLike<number>, tMax: number, pad = 0, inv: ArrayLike<number> = inverse3(box.rotation)): number {
+export function rayEntryOracle(box: Box, origin: ArrayLike<number>, direction: ArrayLike<number>, tMax: number, pad = 0,
+  inv: ArrayLike<number> = inverse3(box.rotation)): number {
   const o = toBoxFrame(box, origin, inv);
   const d = directionToBoxFrame(box, direction, inv);
   let t0 = 0, t1 = tMax;
@@ -411,7 +412,8 @@ export function ericsonSat(a: Box, b: Box, o: SatOptions): boolean {
   const dx = b.center[0] - a.center[0], dy = b.center[1] - a.center[1], dz = b.center[2] - a.center[2];
   const t = [0, 1, 2].map((i) => dx * A[3 * i] + dy * A[3 * i + 1] + dz * A[3 * i + 2]);
   for (let i = 0; i < 3; i++) if (Math.abs(t[i]) > ea[i] + eb[0] * Q[i][0] + eb[1] * Q[i][1] + eb[2] * Q[i][2]) return false;
-  for (let j = 0; j < 3; j++) if (Math.abs(t[0] * R[0][j] + t[1] * R[1][j] + t[2] * R[2][j]) > ea[0] * Q[0][j] + ea[1] * Q[1][j] + ea[2] * Q[2][j] + eb[j]) return false;
+  for (let j = 0; j < 3; j++) if (Math.abs(t[0] * R[0][j] + t[1] * R[1][j] + t[2] * R[2][j]) > ea[0] * Q[0][j] + ea[1] * Q[1][j] +
+    ea[2] * Q[2][j] + eb[j]) return false;
   if (o.skipParallel > 0 && R.some((row) => row.some((x) => Math.abs(x) > 1 - o.skipParallel))) return true;
   for (let i = 0; i < 3; i++) {
     const i1 = (i + 1) % 3, i2 = (i + 2) % 3;

@@ -92,8 +92,10 @@ function weld(pos: number[][], tris: number[][]): Mesh {
 /** Icosphere of radius `r` about `center`: the icosahedron subdivided `level` times, outward winding. */
 export function icosphere(level: number, r = 1, center: readonly number[] = [0, 0, 0]): Mesh {
   const g = (1 + Math.sqrt(5)) / 2;
-  let verts: number[][] = [[-1, g, 0], [1, g, 0], [-1, -g, 0], [1, -g, 0], [0, -1, g], [0, 1, g], [0, -1, -g], [0, 1, -g], [g, 0, -1], [g, 0, 1], [-g, 0, -1], [-g, 0, 1]];
-  let faces = [[0, 11, 5], [0, 5, 1], [0, 1, 7], [0, 7, 10], [0, 10, 11], [1, 5, 9], [5, 11, 4], [11, 10, 2], [10, 7, 6], [7, 1, 8], [3, 9, 4], [3, 4, 2], [3, 2, 6], [3, 6, 8], [3, 8, 9], [4, 9, 5], [2, 4, 11], [6, 2, 10], [8, 6, 7], [9, 8, 1]];
+  let verts: number[][] = [[-1, g, 0], [1, g, 0], [-1, -g, 0], [1, -g, 0], [0, -1, g], [0, 1, g], [0, -1, -g], [0, 1, -g], [g, 0, -1],
+    [g, 0, 1], [-g, 0, -1], [-g, 0, 1]];
+  let faces = [[0, 11, 5], [0, 5, 1], [0, 1, 7], [0, 7, 10], [0, 10, 11], [1, 5, 9], [5, 11, 4], [11, 10, 2], [10, 7, 6], [7, 1, 8], [3, 9, 4], [3, 4, 2],
+    [3, 2, 6], [3, 6, 8], [3, 8, 9], [4, 9, 5], [2, 4, 11], [6, 2, 10], [8, 6, 7], [9, 8, 1]];
   const unit = (v: number[]) => { const l = Math.hypot(v[0], v[1], v[2]); return v.map((x) => x / l); };
   verts = verts.map(unit);
   for (let s = 0; s < level; s++) {
@@ -346,10 +348,12 @@ export function watertightMeshes(): { name: string; mesh: Mesh; dist: number; ab
  * the closed triangle) and the signed parameter `t = ((a − o) · n) / (d · n)`, n = (b − a) × (c − a),
  * exactly (null when the line is parallel to the plane).
  */
-export function exactLineTriangle(o: ArrayLike<number>, d: ArrayLike<number>, a: ArrayLike<number>, b: ArrayLike<number>, c: ArrayLike<number>): { bary: [number, number, number]; t: Rational | null } {
+export function exactLineTriangle(o: ArrayLike<number>, d: ArrayLike<number>, a: ArrayLike<number>, b: ArrayLike<number>,
+  c: ArrayLike<number>): { bary: [number, number, number]; t: Rational | null } {
   const v = (p: ArrayLike<number>) => [0, 1, 2].map((k) => rsub(exact(p[k]), exact(o[k])));
   const A = v(a), B = v(b), C = v(c), D = [0, 1, 2].map((k) => exact(d[k]));
-  const cross = (x: Rational[], y: Rational[]) => [rsub(rmul(x[1], y[2]), rmul(x[2], y[1])), rsub(rmul(x[2], y[0]), rmul(x[0], y[2])), rsub(rmul(x[0], y[1]), rmul(x[1], y[0]))];
+  const cross = (x: Rational[], y: Rational[]) => [rsub(rmul(x[1], y[2]), rmul(x[2], y[1])), rsub(rmul(x[2], y[0]), rmul(x[0], y[2])),
+    rsub(rmul(x[0], y[1]), rmul(x[1], y[0]))];
   const dot = (x: Rational[], y: Rational[]) => radd(radd(rmul(x[0], y[0]), rmul(x[1], y[1])), rmul(x[2], y[2]));
   const w0 = dot(D, cross(B, C)), w1 = dot(D, cross(C, A)), w2 = dot(D, cross(A, B));
   const den = radd(radd(w0, w1), w2);

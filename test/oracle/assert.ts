@@ -30,7 +30,8 @@ export class Worst<T = unknown> {
   expectAtMost(bound: number, what: string): void {
     expect(this.count, `${what}: no samples`).toBeGreaterThan(0);
     if (!(this.value <= bound)) {
-      expect.fail(`${what}: worst error ${this.value} > ${bound} at ${JSON.stringify(this.input, (_, v) => (ArrayBuffer.isView(v) ? Array.from(v as Float32Array) : v))}`);
+      expect.fail(`${what}: worst error ${this.value} > ${bound} ` +
+        `at ${JSON.stringify(this.input, (_, v) => (ArrayBuffer.isView(v) ? Array.from(v as Float32Array) : v))}`);
     }
   }
 }
