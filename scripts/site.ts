@@ -82,13 +82,16 @@ async function charts(): Promise<void> {
     const figures = list
       .map(
         (s) =>
-          `<section id="${s.name}"><h2>${esc(s.title)}</h2><div class="chart" data-name="${s.name}" aria-label="${esc(s.title)}: interactive chart"></div><p class="static"><a href="${s.name}.svg">${s.name}.svg</a> (the figure README shows)</p></section>`,
+          `<section id="${s.name}"><h2>${esc(s.title)}</h2><div class="chart" data-name="${s.name}" aria-label="${esc(s.title)}: interactive chart"></div>` +
+          `<p class="static"><a href="${s.name}.svg">${s.name}.svg</a> (the figure README shows)</p></section>`,
       )
       .join('\n');
     // `</` cannot appear inside a script element: JSON's \u003c reads back the same
     const json = JSON.stringify(Object.fromEntries(list.map((s) => [s.name, specs.get(s.name)]))).replace(/</g, '\\u003c');
     body = [
-      `<p>From <code>docs/bench/results.json</code> (${results.mode} run of ${results.machine.date.slice(0, 10)}, ${esc(results.machine.cpu)}, Node ${results.machine.node}). Hover a point for its exact figures. Errors of 0 sit in the strip under a plot, NaN/∞ in the strip above it; lower left is faster and more accurate.</p>`,
+      `<p>From <code>docs/bench/results.json</code> (${results.mode} run of ${results.machine.date.slice(0, 10)}, ${esc(results.machine.cpu)}, ` +
+        `Node ${results.machine.node}). Hover a point for its exact figures. Errors of 0 sit in the strip under a plot, NaN/∞ in the strip above it; lower ` +
+        `left is faster and more accurate.</p>`,
       `<nav aria-label="contents"><h2>Contents</h2><ol>\n${contents}\n</ol></nav>`,
       figures,
       '<script src="vega.min.js"></script>',
@@ -102,14 +105,16 @@ Promise.all(Array.prototype.map.call(document.querySelectorAll('.chart'), functi
     ].join('\n');
   } else
     body =
-      '<p>The benchmark has not been run yet: <code>npm run bench</code> writes docs/bench/results.json.</p><script>document.body.dataset.ready = "true";</script>';
+      '<p>The benchmark has not been run yet: <code>npm run bench</code> writes docs/bench/results.json.</p>' +
+      '<script>document.body.dataset.ready = "true";</script>';
   writeFileSync(
     join(dir, 'index.html'),
     `<!doctype html>
 <html lang="en"><head><meta charset="utf-8"><meta name="viewport" content="width=device-width, initial-scale=1">
 <title>raymath: speed against accuracy</title><link rel="icon" href="data:,">
 <style>body { font: 15px/1.5 system-ui, sans-serif; margin: 20px auto; max-width: 840px; padding: 0 12px; color: #222; }
-.chart { margin: 0 -12px; } .chart svg { display: block; max-width: 100%; height: auto; } section { margin: 28px 0; } .static { font-size: 13px; margin: 4px 0; }
+.chart { margin: 0 -12px; } .chart svg { display: block; max-width: 100%; height: auto; } section { margin: 28px 0; } \
+.static { font-size: 13px; margin: 4px 0; }
 nav ol { columns: 2; }</style>
 </head><body>
 <p><a href="../index.html">raymath documentation</a> · <a href="../demo/index.html">demo</a></p>

@@ -145,7 +145,8 @@ function chRotateVectorByQuaternion(v: V3, q: number[]): V3 {
   return mul(mul(q, [0, v[0], v[1], v[2]]), inv).slice(1);
 }
 /** The chapter's Ray.createDifferentials: origins moved by deltaX along world X and deltaY along world Y, direction kept. */
-function chCreateDifferentials(origin: V3, direction: V3, deltaX: number, deltaY: number): { rayX: { origin: V3; direction: V3 }; rayY: { origin: V3; direction: V3 } } {
+function chCreateDifferentials(origin: V3, direction: V3, deltaX: number,
+  deltaY: number): { rayX: { origin: V3; direction: V3 }; rayY: { origin: V3; direction: V3 } } {
   const perturbationX = [deltaX, 0, 0];
   const perturbationY = [0, deltaY, 0];
   return {
@@ -259,7 +260,8 @@ export const examples: readonly Example[] = [
     more: () => {
       const s = (v: ArrayLike<number>) => chapter.switchHandedness(v);
       return [
-        `S(a) × S(b) = ${fmt(chapter.crossProduct(s([1, 2, 3]), s([4, 5, 6])))},  S(a × b) = ${fmt(s(chapter.crossProduct([1, 2, 3], [4, 5, 6])))}  (a = [1, 2, 3], b = [4, 5, 6])`,
+        `S(a) × S(b) = ${fmt(chapter.crossProduct(s([1, 2, 3]), s([4, 5, 6])))},  S(a × b) = ${fmt(s(chapter.crossProduct([1, 2, 3], [4, 5, 6])))}  ` +
+        `(a = [1, 2, 3], b = [4, 5, 6])`,
       ];
     },
   },
@@ -277,7 +279,8 @@ export const examples: readonly Example[] = [
     id: 'lhs-cross-code',
     section: 'Coordinate Systems › JavaScript Example: Handedness and Cross Product',
     call: 'crossProduct(vectorA, [-0, -1, 0]) // flipping Y to negative — the chapter\'s "left-handed" cross product of [1, 0, 0] and [0, 1, 0]',
-    chapterSays: '// Example vectors for left-handed system (manually flipping the Z-axis) ... console.log("Cross Product (Left-Handed):", leftHandedCrossProduct); // Output: [0, 0, -1]',
+    chapterSays: '// Example vectors for left-handed system (manually flipping the Z-axis) ... console.log("Cross Product (Left-Handed):", ' +
+      'leftHandedCrossProduct); // Output: [0, 0, -1]',
     chapterValue: [0, 0, -1],
     chapterCode: () => chCross([1, 0, 0], [-0, -1, 0]),
     oursCall: 'chapter.crossProduct([1, 0, 0], [0, 1, 0]) (the same formula in a left-handed frame)',
@@ -322,7 +325,8 @@ export const examples: readonly Example[] = [
     why:
       'vec3.normalize multiplies by 1/|v| (one division, three products), and 3·(1/5) rounds to 0.6000000000000001. ' +
       // `**` is right-associative: 3 ** (4 ** (0 ** 2)) = 3 ** (4 ** 0) = 3 ** 1 = 3
-      `The extracted \`Math.sqrt(v[0]**v[1]**v[2]**2)\` would be sqrt(3**(4**(0**2))) = sqrt(3**1) = √3 ≈ ${Math.sqrt(3 ** 4 ** 0 ** 2).toFixed(4)} (\`**\` is right-associative); the intended sqrt(3² + 4² + 0²) = 5 is what the chapter states.`,
+      `The extracted \`Math.sqrt(v[0]**v[1]**v[2]**2)\` would be sqrt(3**(4**(0**2))) = sqrt(3**1) = √3 ≈ ${Math.sqrt(3 ** 4 ** 0 ** 2).toFixed(4)} (\`**\` ` +
+      `is right-associative); the intended sqrt(3² + 4² + 0²) = 5 is what the chapter states.`,
   },
   {
     id: 'coordinate-system',
@@ -407,7 +411,8 @@ export const examples: readonly Example[] = [
     section: 'Bounding Boxes › Example: Implementing OBBs in JavaScript',
     call: 'new OBB([0, 0, 0], [1, 1, 1]).intersects(new OBB([0.5, 0.5, 0.5], [1, 1, 1])) (rotation matrices left out: identity)',
     chapterSays: 'console.log("OBB1 intersects OBB2:", obb1.intersects(obb2)); // Depends on actual implementation',
-    chapterCode: () => chObbIntersects({ center: [0, 0, 0], halfExtents: [1, 1, 1], rotationMatrix: I3 }, { center: [0.5, 0.5, 0.5], halfExtents: [1, 1, 1], rotationMatrix: I3 }),
+    chapterCode: () => chObbIntersects({ center: [0, 0, 0], halfExtents: [1, 1, 1], rotationMatrix: I3 },
+      { center: [0.5, 0.5, 0.5], halfExtents: [1, 1, 1], rotationMatrix: I3 }),
     oursCall: 'chapter.obbIntersects(obb1, obb2)',
     ours: () => chapter.obbIntersects({ center: [0, 0, 0], halfExtents: [1, 1, 1] }, { center: [0.5, 0.5, 0.5], halfExtents: [1, 1, 1] }),
     correct: true,
@@ -421,7 +426,8 @@ export const examples: readonly Example[] = [
     section: 'Bounding Boxes › Example: Implementing OBBs in JavaScript',
     call: 'new OBB([0, 0, 0], [1, 1, 1]).intersects(new OBB([3, 3, 3], [1, 1, 1])) (identity rotations)',
     chapterSays: 'console.log("OBB1 intersects OBB3:", obb1.intersects(obb3)); // Depends on actual implementation',
-    chapterCode: () => chObbIntersects({ center: [0, 0, 0], halfExtents: [1, 1, 1], rotationMatrix: I3 }, { center: [3, 3, 3], halfExtents: [1, 1, 1], rotationMatrix: I3 }),
+    chapterCode: () => chObbIntersects({ center: [0, 0, 0], halfExtents: [1, 1, 1], rotationMatrix: I3 },
+      { center: [3, 3, 3], halfExtents: [1, 1, 1], rotationMatrix: I3 }),
     oursCall: 'chapter.obbIntersects(obb1, obb3)',
     ours: () => chapter.obbIntersects({ center: [0, 0, 0], halfExtents: [1, 1, 1] }, { center: [3, 3, 3], halfExtents: [1, 1, 1] }),
     correct: false,
@@ -587,7 +593,8 @@ export const examples: readonly Example[] = [
       'inverse() is left unwritten, so the code cannot run; completed with the chapter\'s own S⁻¹ it returns (S⁻¹)ᵀn = ' +
       '(0.354, 0.707, 0), the right direction but of length 0.79: the result must be renormalized. The plane x + y = c ' +
       'becomes x/2 + y = c, whose unit normal is (1, 2, 0)/√5.',
-    more: () => [`transformed as a vector instead (the mistake the inverse transpose avoids): ${fmt(chapter.normalize(chapter.applyTransformationToVector([S2, S2, 0], chapter.scalingMatrix(2, 1, 1))))}`],
+    more: () => [`transformed as a vector instead (the mistake the inverse transpose ` +
+      `avoids): ${fmt(chapter.normalize(chapter.applyTransformationToVector([S2, S2, 0], chapter.scalingMatrix(2, 1, 1))))}`],
   },
   {
     id: 'apply-ray',
@@ -708,7 +715,8 @@ export const examples: readonly Example[] = [
     ours: () => chapter.applyTransformationToPoint([2, 4, -2], [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, -1, 0]]),
     correct: [1, 2, -1],
     verdict: 'chapter is wrong',
-    why: 'P · (2, 4, -2, 1) = (2, 4, -2, 2): the point projects to (1, 2, -1) on the plane z = -1. Dropping w without dividing (the chapter\'s slice) is right only when w\' = 1, i.e. for affine matrices.',
+    why: 'P · (2, 4, -2, 1) = (2, 4, -2, 2): the point projects to (1, 2, -1) on the plane z = -1. Dropping w without dividing (the chapter\'s slice) is ' +
+      'right only when w\' = 1, i.e. for affine matrices.',
   },
   {
     id: 'normal-flattening-scale',
@@ -721,7 +729,8 @@ export const examples: readonly Example[] = [
     correct: [1, 0, 0],
     verdict: 'chapter is wrong',
     why:
-      'S has no inverse: 1/0 gives Infinity, so the chapter\'s result is (Infinity, 0.707, 0), and NaN once normalized. The flattened plane x + y = c covers the plane x = 0, ' +
+      'S has no inverse: 1/0 gives Infinity, so the chapter\'s result is (Infinity, 0.707, 0), and NaN once normalized. The flattened plane x + y ' +
+      '= c covers the plane x = 0, ' +
       'whose normal is (1, 0, 0); raymath uses the cofactor matrix, det·(M⁻¹)ᵀ, which needs no division.',
   },
   {
@@ -737,10 +746,13 @@ export const examples: readonly Example[] = [
     why:
       '0.707 is not 1/√2: |q| = 0.99985. The sandwich q·v·q⁻¹ still rotates by exactly 90° because q⁻¹ = conj(q)/|q|² divides the error out, ' +
       'but every unit-assuming use (the cheaper v + 2w(u×v) + 2u×(u×v), a quaternion-to-matrix formula, slerp) is off by 3e-4. ' +
-      'raymath\'s chapter wrappers normalize first. (The chapter\'s comment "inverse is the conjugate normalized" would be conj(q)/|q|, the inverse only for unit q.)',
+      'raymath\'s chapter wrappers normalize first. (The chapter\'s comment "inverse is the conjugate normalized" would be conj(q)/|q|, ' +
+      'the inverse only for unit q.)',
     more: () => [
-      `cheaper unit-quaternion form with the raw q, quat.rotateVec3: ${fmt(quat.rotateVec3([0, 0, 0], [0, 0.707, 0, 0.707], [1, 0, 0]))} (length ${fmt(vec3.length(quat.rotateVec3([0, 0, 0], [0, 0.707, 0, 0.707], [1, 0, 0])))})`,
-      `the chapter's sandwich q·v·q⁻¹: ${fmt(chRotateVectorByQuaternion([1, 0, 0], q707))};  chapter.rotateVectorByQuaternion (normalizes, then the cheap form): ${fmt(chapter.rotateVectorByQuaternion([1, 0, 0], q707))}`,
+      `cheaper unit-quaternion form with the raw q, quat.rotateVec3: ${fmt(quat.rotateVec3([0, 0, 0], [0, 0.707, 0, 0.707], [1, 0, 0]))} ` +
+      `(length ${fmt(vec3.length(quat.rotateVec3([0, 0, 0], [0, 0.707, 0, 0.707], [1, 0, 0])))})`,
+      `the chapter's sandwich q·v·q⁻¹: ${fmt(chRotateVectorByQuaternion([1, 0, 0], q707))};  chapter.rotateVectorByQuaternion (normalizes, then the cheap ` +
+      `form): ${fmt(chapter.rotateVectorByQuaternion([1, 0, 0], q707))}`,
     ],
   },
   {
@@ -757,7 +769,8 @@ export const examples: readonly Example[] = [
       return err < 1e-12 ? null : `angle off by ${err} rad`;
     },
     verdict: 'chapter is wrong',
-    why: 'slerp must turn at constant speed: at t = 0.25 the angle is 0.875°. The lerp branch is not slerp; its angle is off by about 1e-6 rad here (nlerp\'s error grows as the cube of the angle).',
+    why: 'slerp must turn at constant speed: at t = 0.25 the angle is 0.875°. The lerp branch is not slerp; its angle is off by about 1e-6 rad here ' +
+      '(nlerp\'s error grows as the cube of the angle).',
     more: () => {
       const c = chSlerp([1, 0, 0, 0], [Math.cos(toRad(1.75)), 0, 0, Math.sin(toRad(1.75))], 0.25);
       const o = chapter.slerp([1, 0, 0, 0], [Math.cos(toRad(1.75)), 0, 0, Math.sin(toRad(1.75))], 0.25);
@@ -824,7 +837,8 @@ export const examples: readonly Example[] = [
       const { rayX } = chCreateDifferentials([0, 0, 0], [1, 0, 0], 0.01, 0.01);
       return offLine([0, 0, 0], [1, 0, 0], rayX.origin, rayX.direction);
     },
-    oursCall: 'ray.generateRayDifferential(rd, { cameraToWorld: R_y(-90°), fovY: 90°, width: 100, height: 100 }, 49.5, 49.5): how far the x-neighbour is off the centre ray at depth 10',
+    oursCall: 'ray.generateRayDifferential(rd, { cameraToWorld: R_y(-90°), fovY: 90°, width: 100, height: 100 }, 49.5, 49.5): how far the x-neighbour is ' +
+      'off the centre ray at depth 10',
     ours: () => {
       const rd = rays.createRayDifferential();
       // camera space looks down -Z; R_y(-90°) turns -Z to +X (column-major)
