@@ -187,7 +187,8 @@ describe('chart and stability report are built from the measured rows', () => {
     ],
     targets: [],
     accuracy,
-    chart: ['fast', 'slow', 'nan'].map((m) => ({ family: 'F', method: m, time: { op: 'op', lib: accuracy.find((a) => a.method === m)!.lib as any, method: m } })),
+    chart: ['fast', 'slow', 'nan'].map((m) => ({ family: 'F', method: m,
+      time: { op: 'op', lib: accuracy.find((a) => a.method === m)!.lib as any, method: m } })),
   };
 
   it('the Pareto front is the set of non-dominated points', () => {

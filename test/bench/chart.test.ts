@@ -17,7 +17,8 @@ const root = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
 const published = JSON.parse(readFileSync(join(root, 'docs', 'bench', 'results.json'), 'utf8'), reviver) as Results;
 
 function fixture(): Results {
-  const acc = (method: string, lib: string, max: number, nonFinite = 0): Accuracy => ({ family: 'tied family', method, lib, regime: 'r', metric: 'float32 ulps of |v|', samples: 100, max, p999: max, nonFinite });
+  const acc = (method: string, lib: string, max: number,
+    nonFinite = 0): Accuracy => ({ family: 'tied family', method, lib, regime: 'r', metric: 'float32 ulps of |v|', samples: 100, max, p999: max, nonFinite });
   const methods: [string, string, number, number, number][] = [
     ['raymath fast', 'raymath', 0.5, 0, 3.0], ['raymath exact', 'raymath', 0, 0, 9.0], ['gl-matrix same', 'gl-matrix', 0.5, 0, 3.0],
     ['three same', 'three', 0.5, 0, 3.01], ['wgpu-matrix nan', 'wgpu-matrix', 2, 5, 4.0], ['variant wrong', 'bench', 40, 0, 2.0],
@@ -127,7 +128,8 @@ describe('charts of a fixture with ties, zeros and NaN', async () => {
   });
   it('names raymath, the fastest peer and the failing variants only', () => {
     const named = chartRows(results).filter((r) => r.named).map((r) => `${r.method}: ${r.role}`).sort();
-    expect(named).toEqual(['gl-matrix same: fastest peer', 'raymath exact: raymath', 'raymath fast: raymath', 'variant wrong: failing variant', 'wgpu-matrix nan: failing variant']);
+    expect(named).toEqual(['gl-matrix same: fastest peer', 'raymath exact: raymath', 'raymath fast: raymath', 'variant wrong: failing variant',
+      'wgpu-matrix nan: failing variant']);
   });
   it('a run without peers (a partial run) still draws a readable overview that says so', async () => {
     const noPeers = fixture();

@@ -84,7 +84,8 @@ describe('picking ray accuracy rows', () => {
     }
   });
 
-  it('fromCamera is within 3e-7 rad in every regime; the classes path is the float32 inverse, 100× worse on cameras with near 0.01–0.1 and narrow off-axis views', () => {
+  it('fromCamera is within 3e-7 rad in every regime; the classes path is the float32 inverse, 100× worse on cameras with near 0.01–0.1 and ' +
+    'narrow off-axis views', () => {
     const of = (method: string) => rows.filter((a) => a.method === method);
     const camera = of('raymath fromCamera'), classes = of('raymath Mat4 multiply + Mat4 invert + fromNDC (classes path)');
     expect(camera.length).toBe(18);

@@ -8,7 +8,8 @@
 import { describe, expect, it } from 'vitest';
 import * as mat4 from '../../src/core/mat4.js';
 import * as batch from '../../src/kernels/batch.js';
-import { F64, METHODS, NAIVE, RTE, SPLIT, distances, glRelativeToEye, largeWorldFamily, largeWorldFigure, pixelOf, pixelWant, plainSplit, scene } from '../../bench/largeworld.js';
+import { F64, METHODS, NAIVE, RTE, SPLIT, distances, glRelativeToEye, largeWorldFamily, largeWorldFigure, pixelOf, pixelWant, plainSplit,
+  scene } from '../../bench/largeworld.js';
 import { lineChartSpec } from '../../bench/figure.js';
 import { renderFigure } from '../../bench/chart.js';
 import { Rng } from '../../oracle/rng.js';
@@ -102,7 +103,8 @@ describe("README's large-world example (scripts/readme/largeworld.md)", () => {
   function runExample(): Record<string, Float32Array | Float64Array | number[]> {
     const body = code.replace(/^import .*$/m, '');
     const names = ['naiveModel', 'naiveView', 'rteModel', 'rteView', 'model', 'eye', 'building', 'toBuilding'];
-    return new Function('fromTranslation', 'lookAt', 'relativeToEye', `${body}\nreturn { ${names.join(', ')} };`)(mat4.fromTranslation, mat4.lookAt, mat4.relativeToEye);
+    return new Function('fromTranslation', 'lookAt', 'relativeToEye', `${body}\nreturn { ${names.join(', ')} };`)(mat4.fromTranslation,
+      mat4.lookAt, mat4.relativeToEye);
   }
 
   /** Pixel of the building's local point through float32 model, view and projection, as a shader computes it. */

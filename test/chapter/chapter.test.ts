@@ -65,7 +65,8 @@ describe('chapter: vectors and coordinate systems', () => {
       expect(got).toEqual(vec3.cross([0, 0, 0], a, b));
     }
     worst.expectAtMost(0, 'crossProduct vs exact');
-    report({ module: 'chapter', fn: 'crossProduct', inputs: '2·10^3 random float32', metric: 'relative error vs exact', worst: worst.value, samples: worst.count, bound: 0 });
+    report({ module: 'chapter', fn: 'crossProduct', inputs: '2·10^3 random float32', metric: 'relative error vs exact', worst: worst.value,
+      samples: worst.count, bound: 0 });
   });
 
   it('dotProduct is within 2 double roundings of the exact dot product, and equals vec3.dot', () => {
@@ -80,7 +81,8 @@ describe('chapter: vectors and coordinate systems', () => {
     }
     worst.expectAtMost(4, 'dotProduct vs oracle, in units of u·Σ|a_i b_i|');
     expect(chapter.dotProduct([1, 2, 3], [4, 5, 6])).toBe(32);
-    report({ module: 'chapter', fn: 'dotProduct', inputs: '8·10^3 random float32', metric: 'error / (u·Σ|aᵢbᵢ|), u = 2^-53', worst: worst.value, samples: worst.count, bound: 4 });
+    report({ module: 'chapter', fn: 'dotProduct', inputs: '8·10^3 random float32', metric: 'error / (u·Σ|aᵢbᵢ|), u = 2^-53', worst: worst.value,
+      samples: worst.count, bound: 4 });
   });
 
   it('normalize is unit to double precision, maps 0 to 0, and equals vec3.normalize', () => {
@@ -95,7 +97,8 @@ describe('chapter: vectors and coordinate systems', () => {
     }
     worst.expectAtMost(8 * U, 'normalize vs oracle');
     expect(chapter.normalize([0, 0, 0])).toEqual([0, 0, 0]);
-    report({ module: 'chapter', fn: 'normalize', inputs: '8·10^3 random, magnitudes 1e-20…1e20', metric: 'abs error per component', worst: worst.value, samples: worst.count, bound: 8 * U });
+    report({ module: 'chapter', fn: 'normalize', inputs: '8·10^3 random, magnitudes 1e-20…1e20', metric: 'abs error per component', worst: worst.value,
+      samples: worst.count, bound: 8 * U });
   });
 
   it("constructCoordinateSystem is the chapter's method and orthonormal to 1e-15 on unit vectors", () => {
@@ -123,7 +126,8 @@ describe('chapter: vectors and coordinate systems', () => {
       expect(relErr(O.cross(v1, v2), v3)).toBeLessThanOrEqual(4 * U);
     }
     worst.expectAtMost(1e-15, 'chapter basis orthonormality');
-    report({ module: 'chapter', fn: 'constructCoordinateSystem', inputs: '2·10^3 random unit + branch point + axes', metric: 'max |dot|, ||v|−1|', worst: worst.value, samples: worst.count, bound: 1e-15 });
+    report({ module: 'chapter', fn: 'constructCoordinateSystem', inputs: '2·10^3 random unit + branch point + axes', metric: 'max |dot|, ||v|−1|',
+      worst: worst.value, samples: worst.count, bound: 1e-15 });
   });
 
   it('distance equals the Euclidean formula and vec3.distance', () => {
@@ -164,7 +168,8 @@ describe('chapter: normals', () => {
     worst.expectAtMost(8 * U, 'calculateNormal vs oracle');
     expect(chapter.calculateNormal([1, 1, 1], [1, 1, 1], [2, 2, 2])).toEqual([0, 0, 0]);
     expect(chapter.calculateNormal([0, 0, 0], [1, 1, 1], [2, 2, 2])).toEqual([0, 0, 0]);
-    report({ module: 'chapter', fn: 'calculateNormal', inputs: '4·10^3 random float32 triangles', metric: 'abs error per component', worst: worst.value, samples: worst.count, bound: 8 * U });
+    report({ module: 'chapter', fn: 'calculateNormal', inputs: '4·10^3 random float32 triangles', metric: 'abs error per component', worst: worst.value,
+      samples: worst.count, bound: 8 * U });
   });
 
   it('calculateVertexNormals: a cube corner with a split face still gets (1, 1, 1)/√3, as normals.vertexNormals', () => {
@@ -262,7 +267,8 @@ describe('chapter: bounding boxes', () => {
     expect(disagreements).toBe(0);
     expect(hits).toBeGreaterThan(1000);
     expect(hits).toBeLessThan(9000);
-    report({ module: 'chapter', fn: 'obbIntersects', inputs: '10^4 random OBB pairs', metric: 'disagreements with float64 15-axis SAT', worst: disagreements, samples: 10000, bound: 0 });
+    report({ module: 'chapter', fn: 'obbIntersects', inputs: '10^4 random OBB pairs', metric: 'disagreements with float64 15-axis SAT',
+      worst: disagreements, samples: 10000, bound: 0 });
   });
 
   it('obbIntersects finds separations only an edge-edge axis shows (a 6-face-axis test would say "intersect")', () => {
@@ -321,7 +327,8 @@ describe('chapter: transforms as nested row matrices', () => {
       expect(chapter.rotateAroundAxis(p, axis, a)).toEqual(vec3.transformPoint([0, 0, 0], p, mat4.fromAxisAngle(new Float64Array(16), axis, r(a))));
     }
     worst.expectAtMost(16 * U, 'point transforms vs oracle, relative to |p| ≤ 10·√3');
-    report({ module: 'chapter', fn: 'rotateAroundAxis', inputs: '2·10^3 random points, axes, angles', metric: 'abs error / 10', worst: worst.value, samples: worst.count, bound: 16 * U });
+    report({ module: 'chapter', fn: 'rotateAroundAxis', inputs: '2·10^3 random points, axes, angles', metric: 'abs error / 10', worst: worst.value,
+      samples: worst.count, bound: 16 * U });
   });
 
   it('rotationMatrixAroundAxis is Rodrigues\' formula, and a non-unit axis is normalized', () => {
@@ -349,7 +356,8 @@ describe('chapter: transforms as nested row matrices', () => {
       expect(got).toEqual(mat4lookAtRows(eye, target, up));
     }
     worst.expectAtMost(64 * U, 'lookAt vs oracle (relative to |eye| ≤ 20)');
-    for (const [eye, target, up] of [[[0, 5, 0], [0, 0, 0], [0, 1, 0]], [[0, 0, 5], [0, 0, 5], [0, 1, 0]], [[1, 2, 3], [1, 2, 0], [0, 0, 2]], [[0, 0, 0], [1, 0, 0], [0, 0, 0]]]) {
+    for (const [eye, target, up] of [[[0, 5, 0], [0, 0, 0], [0, 1, 0]], [[0, 0, 5], [0, 0, 5], [0, 1, 0]], [[1, 2, 3], [1, 2, 0], [0, 0, 2]],
+      [[0, 0, 0], [1, 0, 0], [0, 0, 0]]]) {
       const m = chapter.lookAt(eye, target, up);
       expectNoNaN(m.flat());
       for (let a = 0; a < 3; a++) for (let b = 0; b < 3; b++) {
@@ -358,7 +366,8 @@ describe('chapter: transforms as nested row matrices', () => {
       // the eye maps to the origin
       expect(relErr(O.transformPoint(m, eye), [0, 0, 0])).toBeLessThanOrEqual(32 * U);
     }
-    report({ module: 'chapter', fn: 'lookAt', inputs: '2·10^3 random eye/target/up', metric: 'abs error / 20', worst: worst.value, samples: worst.count, bound: 64 * U });
+    report({ module: 'chapter', fn: 'lookAt', inputs: '2·10^3 random eye/target/up', metric: 'abs error / 20', worst: worst.value,
+      samples: worst.count, bound: 64 * U });
   });
 });
 
@@ -378,7 +387,8 @@ describe('chapter: applying transformations', () => {
       expect(got).toEqual(vec3.transformPoint([0, 0, 0], p, colMajor(M)));
     }
     worst.expectAtMost(32 * U, 'applyTransformationToPoint vs oracle');
-    report({ module: 'chapter', fn: 'applyTransformationToPoint', inputs: '2·10^3 affine + projective', metric: 'abs error / 10', worst: worst.value, samples: worst.count, bound: 32 * U });
+    report({ module: 'chapter', fn: 'applyTransformationToPoint', inputs: '2·10^3 affine + projective', metric: 'abs error / 10', worst: worst.value,
+      samples: worst.count, bound: 32 * U });
   });
 
   it('applyTransformationToVector ignores translation and w, and equals vec3.transformVector', () => {
@@ -408,7 +418,8 @@ describe('chapter: applying transformations', () => {
     expect(chapter.applyTransformationToNormal([Math.SQRT1_2, Math.SQRT1_2, 0], O.scaling(0, 1, 1))).toEqual([1, 0, 0]);
     // a mirror keeps outward normals outward: scale (−1, 1, 1) sends +x to −x
     expect(chapter.applyTransformationToNormal([1, 0, 0], O.scaling(-1, 1, 1)).map((x) => x + 0)).toEqual([-1, 0, 0]);
-    report({ module: 'chapter', fn: 'applyTransformationToNormal', inputs: '≈2·10^3 random affine, |det| ≥ 0.05', metric: 'abs error vs normalized inverse transpose', worst: worst.value, samples: worst.count, bound: 1e-12 });
+    report({ module: 'chapter', fn: 'applyTransformationToNormal', inputs: '≈2·10^3 random affine, |det| ≥ 0.05',
+      metric: 'abs error vs normalized inverse transpose', worst: worst.value, samples: worst.count, bound: 1e-12 });
   });
 
   it('applyTransformationToRay maps the origin as a point and the direction as a vector (not renormalized); equals ray.transform', () => {
@@ -457,7 +468,8 @@ describe('chapter: applying transformations', () => {
       expect(got).toEqual([0, 1, 2, 3].map((r) => [m[r], m[4 + r], m[8 + r], m[12 + r]]));
     }
     worst.expectAtMost(16 * U, 'multiplyMatrices vs oracle');
-    report({ module: 'chapter', fn: 'multiplyMatrices', inputs: '1.5·10^3 random 4×4', metric: 'abs error / 16', worst: worst.value, samples: worst.count, bound: 16 * U });
+    report({ module: 'chapter', fn: 'multiplyMatrices', inputs: '1.5·10^3 random 4×4', metric: 'abs error / 16', worst: worst.value,
+      samples: worst.count, bound: 16 * U });
   });
 
   it("inverse and transpose are the chapter's auxiliary functions (oracle transpose, small residual)", () => {
@@ -545,7 +557,8 @@ describe('chapter: quaternions in (w, x, y, z)', () => {
     worst.expectAtMost(32 * U, 'rotateVectorByQuaternion vs sandwich');
     // the chapter's example: 90° about y sends +x to −z
     expect(relErr(chapter.rotateVectorByQuaternion([1, 0, 0], [0.707, 0, 0.707, 0]), [0, 0, -1])).toBeLessThanOrEqual(4 * U);
-    report({ module: 'chapter', fn: 'rotateVectorByQuaternion', inputs: '4·10^3 random q with |q| in [0.5, 2]', metric: 'abs error / 5 vs q·v·q⁻¹', worst: worst.value, samples: worst.count, bound: 32 * U });
+    report({ module: 'chapter', fn: 'rotateVectorByQuaternion', inputs: '4·10^3 random q with |q| in [0.5, 2]', metric: 'abs error / 5 vs q·v·q⁻¹',
+      worst: worst.value, samples: worst.count, bound: 32 * U });
   });
 
   it('slerp follows the geodesic at constant speed at every angle, shortest path, unit result', () => {
@@ -579,7 +592,8 @@ describe('chapter: quaternions in (w, x, y, z)', () => {
     // the end points, and slerp(q, −q) = q
     expect(relErr(chapter.slerp([1, 0, 0, 0], [0, 0, 0, 1], 0), [1, 0, 0, 0])).toBeLessThanOrEqual(2 * U);
     expect(relErr(chapter.slerp([0.5, 0.5, 0.5, 0.5], [-0.5, -0.5, -0.5, -0.5], 0.3), [0.5, 0.5, 0.5, 0.5])).toBeLessThanOrEqual(4 * U);
-    report({ module: 'chapter', fn: 'slerp', inputs: '4·10^3 pairs, angle 1e-7…π, both hemispheres', metric: 'rotation angle (rad) vs oracle', worst: worst.value, samples: worst.count, bound: 1e-14 });
+    report({ module: 'chapter', fn: 'slerp', inputs: '4·10^3 pairs, angle 1e-7…π, both hemispheres', metric: 'rotation angle (rad) vs oracle',
+      worst: worst.value, samples: worst.count, bound: 1e-14 });
   });
 });
 
@@ -598,7 +612,8 @@ describe('chapter: animating bounding boxes', () => {
       const swept = { min: [Infinity, Infinity, Infinity], max: [-Infinity, -Infinity, -Infinity] };
       for (let k = 0; k <= 400; k++) {
         const u = k / 400;
-        const M = O.multiply(O.translation(t0[0] + u * (t1[0] - t0[0]), t0[1] + u * (t1[1] - t0[1]), t0[2] + u * (t1[2] - t0[2])), O.rodrigues(axis, u * angle));
+        const M = O.multiply(O.translation(t0[0] + u * (t1[0] - t0[0]), t0[1] + u * (t1[1] - t0[1]), t0[2] + u * (t1[2] - t0[2])),
+          O.rodrigues(axis, u * angle));
         const b = O.transformBox(M, box);
         for (let i = 0; i < 3; i++) {
           expect(got.min[i]).toBeLessThanOrEqual(b.min[i] + 1e-12);
@@ -613,7 +628,8 @@ describe('chapter: animating bounding boxes', () => {
       }
     }
     worst.expectAtMost(0.1 + 1e-5, 'animateAABB looseness (extent / swept extent − 1)');
-    report({ module: 'chapter', fn: 'animateAABB', inputs: '20 random rotating+translating keys, 401 samples each', metric: 'extent / swept extent − 1', worst: worst.value, samples: worst.count, bound: 0.1 });
+    report({ module: 'chapter', fn: 'animateAABB', inputs: '20 random rotating+translating keys, 401 samples each', metric: 'extent / swept extent − 1',
+      worst: worst.value, samples: worst.count, bound: 0.1 });
   });
 
   it('animateAABB of a pure translation is the union of the two key boxes', () => {

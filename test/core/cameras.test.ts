@@ -33,7 +33,8 @@ describe('mat4 camera projections against the depth oracle', () => {
       }
     }
     worst.expectAtMost(1e-12, 'reverse-Z frustum corners');
-    report({ module: 'mat4', fn: 'perspectiveReverseZ', inputs: '2000 random cameras (a third infinite) × 15 points, double out', metric: 'max |NDC − oracle|', worst: worst.value, samples: worst.count, bound: 1e-12 });
+    report({ module: 'mat4', fn: 'perspectiveReverseZ', inputs: '2000 random cameras (a third infinite) × 15 points, double out', metric: 'max |NDC − oracle|',
+      worst: worst.value, samples: worst.count, bound: 1e-12 });
   });
 
   it('frustum and frustumZO map the off-axis near window to [−1, 1]² and the depths to −1..1 and 0..1', () => {
@@ -57,7 +58,8 @@ describe('mat4 camera projections against the depth oracle', () => {
       }
     }
     worst.expectAtMost(1e-9, 'off-axis frustum corners');
-    report({ module: 'mat4', fn: 'frustum, frustumZO', inputs: '2000 random off-axis windows (a quarter infinite) × 8 corners, double out', metric: 'max |NDC − oracle|', worst: worst.value, samples: worst.count, bound: 1e-9 });
+    report({ module: 'mat4', fn: 'frustum, frustumZO', inputs: '2000 random off-axis windows (a quarter infinite) × 8 corners, double out',
+      metric: 'max |NDC − oracle|', worst: worst.value, samples: worst.count, bound: 1e-9 });
     expect(mat4.frustum(new Float32Array(16), -1, 1, -1, 1, 0.1, null)).toEqual(mat4.frustum(new Float32Array(16), -1, 1, -1, 1, 0.1, Infinity));
   });
 });
@@ -71,7 +73,8 @@ describe('mat4.targetTo', () => {
       const eye = rng.vec3(-10, 10), target = i % 97 === 0 ? Float32Array.from(eye) : rng.vec3(-10, 10);
       let up = i % 50 === 0 ? Float32Array.of(0, 1, 0) : rng.unitVec3();
       // the degenerate branch: up (anti)parallel to the view, nearly so, or zero
-      if (i % 7 === 0) up = Float32Array.from([0, 1, 2].map((k) => (target[k] - eye[k]) * (i % 14 === 0 ? -1 : 1) + rng.range(-1, 1) * (i % 3 === 0 ? 1e-7 : 0)));
+      if (i % 7 === 0) up = Float32Array.from([0, 1,
+        2].map((k) => (target[k] - eye[k]) * (i % 14 === 0 ? -1 : 1) + rng.range(-1, 1) * (i % 3 === 0 ? 1e-7 : 0)));
       if (i % 193 === 0) up = new Float32Array(3);
       mat4.targetTo(m, eye, target, up);
       mat4.lookAt(v, eye, target, up);
@@ -84,7 +87,8 @@ describe('mat4.targetTo', () => {
       worst.add(ulpErrorOfMagnitude(m, want), [eye, target, up]);
     }
     worst.expectAtMost(2, 'targetTo vs the camera frame in float64');
-    report({ module: 'mat4', fn: 'targetTo', inputs: '10^4 random eye/target/up', metric: 'float32 ulps of the result magnitude vs the camera frame in float64', worst: worst.value, samples: worst.count, bound: 2 });
+    report({ module: 'mat4', fn: 'targetTo', inputs: '10^4 random eye/target/up', metric: 'float32 ulps of the result magnitude vs the camera frame in float64',
+      worst: worst.value, samples: worst.count, bound: 2 });
   });
 
   it('up parallel to the view, zero up, eye == target: orthonormal columns, never NaN', () => {

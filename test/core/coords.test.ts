@@ -37,7 +37,9 @@ describe('polar coordinates', () => {
     }
     worstR.expectAtMost(4e-16, 'polar r');
     worstT.expectAtMost(1e-15, 'polar θ');
-    report({ module: 'coords', fn: 'cartesianToPolar', inputs: '10^4 uniform and log-magnitude points', metric: 'relative error of r; error of θ (radians, relative above 1)', worst: Math.max(worstR.value, worstT.value), samples: worstR.count, bound: 1e-15 });
+    report({ module: 'coords', fn: 'cartesianToPolar', inputs: '10^4 uniform and log-magnitude points',
+      metric: 'relative error of r; error of θ (radians, relative above 1)', worst: Math.max(worstR.value, worstT.value),
+      samples: worstR.count, bound: 1e-15 });
   });
 
   it('cartesianToPolar sends the origin (any zero signs) to [0, 0] and the negative x axis to θ = π', () => {
@@ -101,7 +103,9 @@ describe('spherical coordinates (θ from +Z, φ from +X in the XY plane)', () =>
     wt.expectAtMost(1e-15, 'spherical θ');
     wp.expectAtMost(1e-15, 'spherical φ');
     expect(acosW.value).toBeGreaterThan(0.5);
-    report({ module: 'coords', fn: 'cartesianToSpherical', inputs: '10^4 random + 10^4 within 1e-20..1e-2 rad of the poles', metric: 'θ error (relative near 0, radians elsewhere)', worst: wt.value, samples: wt.count, bound: 1e-15, peer: { name: 'acos(z / r) near the pole', worst: acosW.value }, note: `r: ${wr.value.toPrecision(3)} relative, φ: ${wp.value.toPrecision(3)}` });
+    report({ module: 'coords', fn: 'cartesianToSpherical', inputs: '10^4 random + 10^4 within 1e-20..1e-2 rad of the poles',
+      metric: 'θ error (relative near 0, radians elsewhere)', worst: wt.value, samples: wt.count, bound: 1e-15,
+      peer: { name: 'acos(z / r) near the pole', worst: acosW.value }, note: `r: ${wr.value.toPrecision(3)} relative, φ: ${wp.value.toPrecision(3)}` });
   });
 
   it('sends the origin to [0, 0, 0] and the z axis to φ = 0, whatever the zero signs', () => {
@@ -178,7 +182,8 @@ describe('handedness', () => {
 
   it('converting a triangle reverses its winding: triangleNormal(Sa, Sb, Sc) = −S·n, exactly', () => {
     const rng = new Rng(208);
-    const n = new Float32Array(3), m = new Float32Array(3), sa = new Float32Array(3), sb = new Float32Array(3), sc = new Float32Array(3), t = new Float32Array(3);
+    const n = new Float32Array(3), m = new Float32Array(3), sa = new Float32Array(3), sb = new Float32Array(3),
+      sc = new Float32Array(3), t = new Float32Array(3);
     for (let i = 0; i < 10000; i++) {
       const a = rng.vec3(-10, 10), b = rng.vec3(-10, 10), c = rng.vec3(-10, 10);
       vec3.triangleNormal(n, a, b, c);

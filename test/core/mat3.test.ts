@@ -46,7 +46,8 @@ describe('mat3.multiply and transpose', () => {
       }
     }
     worst.expectAtMost(0.5, 'mat3.multiply');
-    report({ module: 'mat3', fn: 'multiply', inputs: '10^4 random pairs (uniform and log-magnitude)', metric: 'float32 ulps per component vs double product', worst: worst.value, samples: worst.count, bound: 0.5 });
+    report({ module: 'mat3', fn: 'multiply', inputs: '10^4 random pairs (uniform and log-magnitude)', metric: 'float32 ulps per component vs double product',
+      worst: worst.value, samples: worst.count, bound: 0.5 });
   });
 
   it('transpose swaps rows and columns exactly and is an involution', () => {
@@ -76,7 +77,8 @@ describe('mat3.invert, determinant, cofactor', () => {
       if (O.condInf(A) < 1e6) worst.add(ulpErrorOfMagnitude(out, O.colMajorOf(O.inverse(A)!)), a);
     }
     worst.expectAtMost(1, 'mat3.invert');
-    report({ module: 'mat3', fn: 'invert', inputs: '10^4 random (uniform and log-magnitude), κ∞ < 1e6', metric: 'float32 ulps of magnitude vs double Gauss–Jordan', worst: worst.value, samples: worst.count, bound: 1 });
+    report({ module: 'mat3', fn: 'invert', inputs: '10^4 random (uniform and log-magnitude), κ∞ < 1e6',
+      metric: 'float32 ulps of magnitude vs double Gauss–Jordan', worst: worst.value, samples: worst.count, bound: 1 });
   });
 
   it('invert returns null on singular input and leaves out untouched; scales 1e-30/1e30 invert', () => {
@@ -108,7 +110,8 @@ describe('mat3.invert, determinant, cofactor', () => {
       worst.add(Math.abs(mat3.determinant(a) - O.exactDet(O.rowsOf(a, 3))) / h, a);
     }
     worst.expectAtMost(5e-16, 'mat3.determinant');
-    report({ module: 'mat3', fn: 'determinant', inputs: '5000 random', metric: '|det − exact| / Π‖column‖', worst: worst.value, samples: worst.count, bound: 5e-16 });
+    report({ module: 'mat3', fn: 'determinant', inputs: '5000 random', metric: '|det − exact| / Π‖column‖', worst: worst.value,
+      samples: worst.count, bound: 5e-16 });
   });
 
   it('cofactor equals det · A⁻ᵀ (10^4) and is finite for singular input', () => {
@@ -145,7 +148,8 @@ describe('mat3 from other types', () => {
       worst.add(ulpErrorOfMagnitude(out, O.colMajorOf(O.quatRows(q))), q);
     }
     worst.expectAtMost(1, 'mat3.fromQuat');
-    report({ module: 'mat3', fn: 'fromQuat', inputs: '10^4 random quaternions, half scaled by 1/4', metric: 'float32 ulps of magnitude vs rotation of q/|q|', worst: worst.value, samples: worst.count, bound: 1 });
+    report({ module: 'mat3', fn: 'fromQuat', inputs: '10^4 random quaternions, half scaled by 1/4', metric: 'float32 ulps of magnitude vs rotation of q/|q|',
+      worst: worst.value, samples: worst.count, bound: 1 });
     expect(Array.from(mat3.fromQuat(out, [0, 0, 0, 0]))).toEqual(Array.from(mat3.create()));
     // 90° about Z: the X column becomes +Y
     mat3.fromQuat(out, [0, 0, Math.SQRT1_2, Math.SQRT1_2]);
@@ -244,7 +248,8 @@ describe('mat3.toMat3x3f / fromMat3x3f (WGSL mat3x3<f32>: three columns padded t
     expect(() => mat3.toMat3x3f(new Float32Array(11), m)).toThrow(RangeError);
     expect(() => mat3.toMat3x3f(new Float32Array(16), m, 5)).toThrow(/mat3\.toMat3x3f: out holds 16 floats, a mat3x3f at offset 5 needs 17/);
     expect(() => mat3.toMat3x3f(new Float32Array(16), m, 16)).toThrow(RangeError);
-    for (const bad of [-1, 1.5, NaN, Infinity]) expect(() => mat3.toMat3x3f(new Float32Array(64), m, bad)).toThrow(/mat3\.toMat3x3f: offset must be a non-negative integer/);
+    for (const bad of [-1, 1.5, NaN, Infinity]) expect(() => mat3.toMat3x3f(new Float32Array(64), m,
+      bad)).toThrow(/mat3\.toMat3x3f: offset must be a non-negative integer/);
     expect(() => mat3.fromMat3x3f(new Float32Array(9), new Float32Array(12), 1)).toThrow(/mat3\.fromMat3x3f: data holds 12 floats/);
     expect(() => mat3.fromMat3x3f(new Float32Array(9), new Float32Array(24), -4)).toThrow(RangeError);
     expect(mat3.toMat3x3f(new Float32Array(16), m, 4)[4]).toBe(1);

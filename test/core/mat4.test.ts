@@ -50,7 +50,8 @@ describe('mat4 construction', () => {
     expect(Array.from(mat4.create())).toEqual(I);
     expect(mat4.identity(new Array(16).fill(7))).toEqual(I);
     const v = Array.from({ length: 16 }, (_, i) => i + 1);
-    expect(Array.from(mat4.fromValues(...(v as [number, number, number, number, number, number, number, number, number, number, number, number, number, number, number, number])))).toEqual(v);
+    expect(Array.from(mat4.fromValues(...(v as [number, number, number, number, number, number, number, number, number, number, number, number, number, number,
+      number, number])))).toEqual(v);
     expect(mat4.copy(new Float64Array(16), v)).toEqual(Float64Array.from(v));
     expect(Array.from(mat4.clone(v))).toEqual(v);
     expect(mat4.equals(v, v.map((x) => x * (1 + 1e-7)))).toBe(true);
@@ -78,8 +79,10 @@ describe('mat4.multiply', () => {
     }
     vsDouble.expectAtMost(0.5, 'multiply vs double product');
     vsExact.expectAtMost(1, 'multiply vs exact product');
-    report({ module: 'mat4', fn: 'multiply', inputs: '10^4 random pairs (uniform and log-magnitude)', metric: 'float32 ulps per component vs double product of the float32 inputs', worst: vsDouble.value, samples: vsDouble.count, bound: 0.5 });
-    report({ module: 'mat4', fn: 'multiply', inputs: '600 random pairs', metric: 'float32 ulps of the result magnitude vs exact product', worst: vsExact.value, samples: vsExact.count, bound: 1 });
+    report({ module: 'mat4', fn: 'multiply', inputs: '10^4 random pairs (uniform and log-magnitude)',
+      metric: 'float32 ulps per component vs double product of the float32 inputs', worst: vsDouble.value, samples: vsDouble.count, bound: 0.5 });
+    report({ module: 'mat4', fn: 'multiply', inputs: '600 random pairs', metric: 'float32 ulps of the result magnitude vs exact product', worst: vsExact.value,
+      samples: vsExact.count, bound: 1 });
   });
 
   it('may alias either input', () => {
@@ -119,7 +122,8 @@ describe('mat4.multiply on structured matrices', () => {
     const ms: Float32Array[] = [diag(1, 1, 1), new Float32Array(16)];
     for (const t of [0.5, Math.PI / 2, Math.PI, -2]) {
       const c = Math.cos(t), s = Math.sin(t);
-      ms.push(Float32Array.of(1, 0, 0, 0, 0, c, s, 0, 0, -s, c, 0, 0, 0, 0, 1), Float32Array.of(c, 0, -s, 0, 0, 1, 0, 0, s, 0, c, 0, 0, 0, 0, 1), Float32Array.of(c, s, 0, 0, -s, c, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1));
+      ms.push(Float32Array.of(1, 0, 0, 0, 0, c, s, 0, 0, -s, c, 0, 0, 0, 0, 1), Float32Array.of(c, 0, -s, 0, 0, 1, 0, 0, s, 0, c, 0, 0, 0, 0, 1),
+        Float32Array.of(c, s, 0, 0, -s, c, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1));
     }
     for (const k of [1e-30, 1e-10, 1e10, 1e30]) {
       const t = diag(1, 1, 1);
@@ -144,7 +148,9 @@ describe('mat4.multiply on structured matrices', () => {
     }
     expect(worst.count).toBeGreaterThan(ms.length * ms.length / 2);
     worst.expectAtMost(1, 'multiply vs exact product (structured)');
-    report({ module: 'mat4', fn: 'multiply', inputs: `${worst.count} structured pairs (axis turns, 1e±30 scales, mirrors, translations)`, metric: 'float32 ulps of the result magnitude vs exact product', worst: worst.value, samples: worst.count, bound: 1, note: `${skipped} overflowing pairs checked to round to the exact value's float32` });
+    report({ module: 'mat4', fn: 'multiply', inputs: `${worst.count} structured pairs (axis turns, 1e±30 scales, mirrors, translations)`,
+      metric: 'float32 ulps of the result magnitude vs exact product', worst: worst.value, samples: worst.count, bound: 1,
+      note: `${skipped} overflowing pairs checked to round to the exact value's float32` });
   });
 });
 
@@ -173,8 +179,10 @@ describe('mat4.invert', () => {
     worst.expectAtMost(1, 'invert vs double inverse');
     resid.expectAtMost(1, 'residual / (κ∞·u)');
     expect(nulls).toBeLessThan(10);
-    report({ module: 'mat4', fn: 'invert', inputs: '10^4 random uniform [-1,1], κ∞ < 1e6', metric: 'float32 ulps of the result magnitude vs double Gauss–Jordan', worst: worst.value, samples: worst.count, bound: 1 });
-    report({ module: 'mat4', fn: 'invert', inputs: '10^4 random uniform [-1,1]', metric: 'max|A·A⁻¹ − I| / (κ∞ · 2^-24)', worst: resid.value, samples: resid.count, bound: 1 });
+    report({ module: 'mat4', fn: 'invert', inputs: '10^4 random uniform [-1,1], κ∞ < 1e6',
+      metric: 'float32 ulps of the result magnitude vs double Gauss–Jordan', worst: worst.value, samples: worst.count, bound: 1 });
+    report({ module: 'mat4', fn: 'invert', inputs: '10^4 random uniform [-1,1]', metric: 'max|A·A⁻¹ − I| / (κ∞ · 2^-24)', worst: resid.value,
+      samples: resid.count, bound: 1 });
   });
 
   it('inverts scales of 1e-30 and 1e30 exactly (the null rule is scale-invariant)', () => {
@@ -254,7 +262,8 @@ describe('mat4.invertAffine', () => {
       expect(o2[15]).toBe(1);
     }
     worst.expectAtMost(1, 'invertAffine vs double inverse');
-    report({ module: 'mat4', fn: 'invertAffine', inputs: '10^4 random affine (uniform and T·R·S with negative scale), κ∞ < 1e6', metric: 'float32 ulps of the result magnitude vs double Gauss–Jordan', worst: worst.value, samples: worst.count, bound: 1 });
+    report({ module: 'mat4', fn: 'invertAffine', inputs: '10^4 random affine (uniform and T·R·S with negative scale), κ∞ < 1e6',
+      metric: 'float32 ulps of the result magnitude vs double Gauss–Jordan', worst: worst.value, samples: worst.count, bound: 1 });
   });
 
   it('invert and invertAffine refuse the same ill-conditioned affine matrices, whatever the translation', () => {
@@ -301,7 +310,8 @@ describe('mat4.determinant', () => {
       worst.add(Math.abs(mat4.determinant(a) - ex) / h, a);
     }
     worst.expectAtMost(4e-16, 'determinant');
-    report({ module: 'mat4', fn: 'determinant', inputs: '600 random (uniform and log-magnitude)', metric: '|det − exact| / Π‖column‖ (Hadamard bound)', worst: worst.value, samples: worst.count, bound: 4e-16 });
+    report({ module: 'mat4', fn: 'determinant', inputs: '600 random (uniform and log-magnitude)', metric: '|det − exact| / Π‖column‖ (Hadamard bound)',
+      worst: worst.value, samples: worst.count, bound: 4e-16 });
     expect(mat4.determinant(mat4.fromScaling(new Float32Array(16), [2, 3, 4]))).toBe(24);
   });
 });
@@ -334,7 +344,8 @@ describe('mat4 rotations', () => {
         worst.add(ulpErrorOfMagnitude(out, O.colMajorOf(O.affineRows(O.eulerRows(order, x, y, z)))), [x, y, z]);
       }
       worst.expectAtMost(1, `fromEuler ${order}`);
-      report({ module: 'mat4', fn: 'fromEuler', inputs: `10^4 random angles, order ${order}`, metric: 'float32 ulps of magnitude vs product of axis rotations', worst: worst.value, samples: worst.count, bound: 1 });
+      report({ module: 'mat4', fn: 'fromEuler', inputs: `10^4 random angles, order ${order}`, metric: 'float32 ulps of magnitude vs product of axis rotations',
+        worst: worst.value, samples: worst.count, bound: 1 });
     }
     // the default order is 'zyx': Rz·Ry·Rx
     expect(mat4.fromEuler(new Float32Array(16), 0.1, 0.2, 0.3)).toEqual(mat4.fromEuler(new Float32Array(16), 0.1, 0.2, 0.3, 'zyx'));
@@ -364,8 +375,10 @@ describe('mat4 rotations', () => {
       }
       worst.expectAtMost(3e-7, `getEuler round trip ${order}`);
       worstLock.expectAtMost(3e-7, `getEuler round trip near gimbal lock ${order}`);
-      report({ module: 'mat4', fn: 'getEuler', inputs: `2000 random angles, order ${order}`, metric: 'max |fromEuler(getEuler(M)) − M|', worst: worst.value, samples: worst.count, bound: 3e-7 });
-      report({ module: 'mat4', fn: 'getEuler', inputs: `2000 angles with middle angle ±(π/2 − δ), δ ∈ 0..1e-2, order ${order}`, metric: 'max |fromEuler(getEuler(M)) − M|', worst: worstLock.value, samples: worstLock.count, bound: 3e-7 });
+      report({ module: 'mat4', fn: 'getEuler', inputs: `2000 random angles, order ${order}`, metric: 'max |fromEuler(getEuler(M)) − M|', worst: worst.value,
+        samples: worst.count, bound: 3e-7 });
+      report({ module: 'mat4', fn: 'getEuler', inputs: `2000 angles with middle angle ±(π/2 − δ), δ ∈ 0..1e-2, order ${order}`,
+        metric: 'max |fromEuler(getEuler(M)) − M|', worst: worstLock.value, samples: worstLock.count, bound: 3e-7 });
     }
   });
 
@@ -389,7 +402,8 @@ describe('mat4 rotations', () => {
       worst.add(ulpErrorOfMagnitude(out, O.colMajorOf(O.affineRows(O.axisAngleRows(axis, t)))), [axis, t]);
     }
     worst.expectAtMost(1, 'fromAxisAngle');
-    report({ module: 'mat4', fn: 'fromAxisAngle', inputs: '10^4 random non-unit axes, angles incl. 1e-8..1', metric: 'float32 ulps of magnitude vs Rodrigues in double', worst: worst.value, samples: worst.count, bound: 1 });
+    report({ module: 'mat4', fn: 'fromAxisAngle', inputs: '10^4 random non-unit axes, angles incl. 1e-8..1',
+      metric: 'float32 ulps of magnitude vs Rodrigues in double', worst: worst.value, samples: worst.count, bound: 1 });
     expect(Array.from(mat4.fromAxisAngle(out, [0, 0, 0], 1))).toEqual(Array.from(mat4.create()));
     expect(mat4.fromAxisAngle(new Float32Array(16), [0, 0, 5], 0.4)).toEqual(mat4.fromAxisAngle(new Float32Array(16), [0, 0, 1], 0.4));
   });
@@ -405,7 +419,8 @@ describe('mat4 rotations', () => {
       worst.add(ulpErrorOfMagnitude(out, O.colMajorOf(O.affineRows(O.quatRows(q)))), q);
     }
     worst.expectAtMost(1, 'fromQuat');
-    report({ module: 'mat4', fn: 'fromQuat', inputs: '10^4 random quaternions, half scaled by 3', metric: 'float32 ulps of magnitude vs rotation of q/|q|', worst: worst.value, samples: worst.count, bound: 1 });
+    report({ module: 'mat4', fn: 'fromQuat', inputs: '10^4 random quaternions, half scaled by 3', metric: 'float32 ulps of magnitude vs rotation of q/|q|',
+      worst: worst.value, samples: worst.count, bound: 1 });
     expect(Array.from(mat4.fromQuat(out, [0, 0, 0, 0]))).toEqual(Array.from(mat4.create()));
   });
 
@@ -475,8 +490,11 @@ describe('mat4 composition and decomposition', () => {
     angle.expectAtMost(1e-6, 'decompose rotation angle error (rad)');
     scaleErr.expectAtMost(3e-7, 'decompose relative scale error');
     recompose.expectAtMost(1e-6, 'decompose then recompose, per column relative');
-    report({ module: 'mat4', fn: 'decompose', inputs: '5000 T·R·S with positive non-uniform scale 1e-2..1e2', metric: 'rotation angle error (rad) vs true quaternion', worst: angle.value, samples: angle.count, bound: 1e-6, note: `${GL_MATRIX} is wrong here (see the getRotation record)` });
-    report({ module: 'mat4', fn: 'decompose', inputs: '10^4 T·R·S, half with negative scale factors', metric: 'max |recomposed − M| per column / |s|', worst: recompose.value, samples: recompose.count, bound: 1e-6 });
+    report({ module: 'mat4', fn: 'decompose', inputs: '5000 T·R·S with positive non-uniform scale 1e-2..1e2',
+      metric: 'rotation angle error (rad) vs true quaternion', worst: angle.value, samples: angle.count, bound: 1e-6,
+      note: `${GL_MATRIX} is wrong here (see the getRotation record)` });
+    report({ module: 'mat4', fn: 'decompose', inputs: '10^4 T·R·S, half with negative scale factors', metric: 'max |recomposed − M| per column / |s|',
+      worst: recompose.value, samples: recompose.count, bound: 1e-6 });
   });
 
   it('decompose under shear returns the polar rotation of the column-normalized 3×3', () => {
@@ -496,7 +514,8 @@ describe('mat4 composition and decomposition', () => {
       for (let k = 0; k < 3; k++) expect(Math.abs(s[k] - Math.fround(lens[k]))).toBeLessThanOrEqual(2 ** -23 * lens[k]);
     }
     worst.expectAtMost(1e-6, 'decompose under shear vs polar rotation');
-    report({ module: 'mat4', fn: 'decompose', inputs: '2000 random sheared 3×3 (det > 0)', metric: 'max |R(q) − polar(column-normalized)|', worst: worst.value, samples: worst.count, bound: 1e-6 });
+    report({ module: 'mat4', fn: 'decompose', inputs: '2000 random sheared 3×3 (det > 0)', metric: 'max |R(q) − polar(column-normalized)|', worst: worst.value,
+      samples: worst.count, bound: 1e-6 });
   });
 
   it('decompose never gives NaN for zero or dependent columns and still recomposes M', () => {
@@ -553,7 +572,8 @@ describe('mat4.lookAt', () => {
       worst.add(ulpErrorOfMagnitude([out[12], out[13], out[14]], [want[12], want[13], want[14]]) / Math.max(1, 1e-3 / sin), [eye, target, up]);
     }
     worst.expectAtMost(2, 'lookAt vs chapter formula');
-    report({ module: 'mat4', fn: 'lookAt', inputs: '10^4 random eye/target/up, angle(up, view) > 1e-3', metric: 'float32 ulps of magnitude vs chapter formula in double', worst: worst.value, samples: worst.count, bound: 2 });
+    report({ module: 'mat4', fn: 'lookAt', inputs: '10^4 random eye/target/up, angle(up, view) > 1e-3',
+      metric: 'float32 ulps of magnitude vs chapter formula in double', worst: worst.value, samples: worst.count, bound: 2 });
   });
 
   it('maps eye to the origin and target onto −Z', () => {
@@ -651,7 +671,8 @@ describe('mat4.switchHandedness and normalMatrix', () => {
     }
     worst.expectAtMost(1, 'normalMatrix vs inverse transpose');
     perp.expectAtMost(1e-5, 'normal ⊥ transformed tangent');
-    report({ module: 'mat4', fn: 'normalMatrix', inputs: '10^4 random affine and T·R·S, κ∞ < 1e5', metric: 'float32 ulps of magnitude vs double inverse transpose', worst: worst.value, samples: worst.count, bound: 1 });
+    report({ module: 'mat4', fn: 'normalMatrix', inputs: '10^4 random affine and T·R·S, κ∞ < 1e5',
+      metric: 'float32 ulps of magnitude vs double inverse transpose', worst: worst.value, samples: worst.count, bound: 1 });
   });
 
   it('normalMatrix of a singular 3×3 is the cofactor matrix, never NaN', () => {
@@ -728,7 +749,9 @@ describe('Mat4 class', () => {
     expect(z.invert()).toBeNull();
     expect(Array.from(z)).toEqual(new Array(16).fill(0));
     const r = new Mat4().rotateX(0.3).rotateY(0.2).rotateZ(0.1).translate([1, 2, 3]).scale([2, 2, 2]);
-    const r2 = mat4.scale(new Float32Array(16), mat4.translate(new Float32Array(16), mat4.rotateZ(new Float32Array(16), mat4.rotateY(new Float32Array(16), mat4.fromRotationX(new Float32Array(16), 0.3), 0.2), 0.1), [1, 2, 3]), [2, 2, 2]);
+    const r2 = mat4.scale(new Float32Array(16),
+      mat4.translate(new Float32Array(16),
+      mat4.rotateZ(new Float32Array(16), mat4.rotateY(new Float32Array(16), mat4.fromRotationX(new Float32Array(16), 0.3), 0.2), 0.1), [1, 2, 3]), [2, 2, 2]);
     expect(Array.from(r)).toEqual(Array.from(r2));
     const c = r.clone();
     expect(c).toBeInstanceOf(Mat4);
@@ -747,7 +770,8 @@ describe('Mat4 class', () => {
 describe('Euler orders are validated and written once', () => {
   const bad = ['abc', '', 'XYZ', 'xy', 'xyzx', 'xxy', undefined as never, 7 as never];
   it('mat4.fromEuler throws RangeError for an order outside the six', () => {
-    for (const o of bad.filter((x) => x !== undefined)) expect(() => mat4.fromEuler(new Float32Array(16), 0.1, 0.2, 0.3, o as never), String(o)).toThrow(RangeError);
+    for (const o of bad.filter((x) => x !== undefined)) expect(() => mat4.fromEuler(new Float32Array(16), 0.1, 0.2, 0.3, o as never),
+      String(o)).toThrow(RangeError);
   });
   it('mat4.getEuler throws RangeError for an order outside the six', () => {
     const m = mat4.fromEuler(new Float32Array(16), 0.1, 0.2, 0.3);
@@ -808,7 +832,8 @@ describe('mat4.relativeToEye (the model matrix with its translation relative to 
       for (const k of [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 15]) expect(out[k]).toBe(Math.fround(m[k]));
     }
     w.expectAtMost(1, 'translation error, float32 ulps of the exact relative translation');
-    report({ module: 'mat4', fn: 'relativeToEye', inputs: '3000 affine Float64Array matrices, eye within 1e7 m of the origin, object 1e-3…1e4 m from it', metric: 'float32 ulps of the exact relative translation (exact rational m.t − eye)', worst: w.value, samples: w.count, bound: 1 });
+    report({ module: 'mat4', fn: 'relativeToEye', inputs: '3000 affine Float64Array matrices, eye within 1e7 m of the origin, object 1e-3…1e4 m from it',
+      metric: 'float32 ulps of the exact relative translation (exact rational m.t − eye)', worst: w.value, samples: w.count, bound: 1 });
   });
 
   it('an affine float32 model matrix gives translation(−eye) · m (exact oracle), and out may alias m', () => {

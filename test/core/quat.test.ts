@@ -44,7 +44,8 @@ describe('quat.multiply', () => {
       worst.add(ulpErrorOfMagnitude(out, O.hamiltonExact(a, b)), [a, b]);
     }
     worst.expectAtMost(0.5 + 1e-6, 'multiply');
-    report({ module: 'quat', fn: 'multiply', inputs: '10^4 random pairs', metric: 'float32 ulps of |result|', worst: worst.value, samples: worst.count, bound: 0.5 });
+    report({ module: 'quat', fn: 'multiply', inputs: '10^4 random pairs', metric: 'float32 ulps of |result|', worst: worst.value,
+      samples: worst.count, bound: 0.5 });
   });
   it('composes rotations: b applied first, then a', () => {
     const qx = quat.fromAxisAngle(new Float64Array(4), [1, 0, 0], Math.PI / 2);
@@ -85,7 +86,8 @@ describe('quat.conjugate, invert, normalize, dot, length', () => {
     }
     worst.expectAtMost(1, 'invert');
     worstId.expectAtMost(1e-14, 'invert(q)·q − 1');
-    report({ module: 'quat', fn: 'invert', inputs: '10^4 random, |q| in 1e-10..1e10', metric: 'float32 ulps of |result|', worst: worst.value, samples: worst.count, bound: 1 });
+    report({ module: 'quat', fn: 'invert', inputs: '10^4 random, |q| in 1e-10..1e10', metric: 'float32 ulps of |result|', worst: worst.value,
+      samples: worst.count, bound: 1 });
   });
   it('invert of the zero quaternion is the zero quaternion, not NaN', () => {
     const out = quat.invert(new Float32Array(4), [0, 0, 0, 0]);
@@ -106,7 +108,8 @@ describe('quat.conjugate, invert, normalize, dot, length', () => {
       worst.add(ulpErrorOfMagnitude(out, O.normalize4(q)), q);
     }
     worst.expectAtMost(1, 'normalize');
-    report({ module: 'quat', fn: 'normalize', inputs: '10^4 random, |q| in 1e-30..1e30', metric: 'float32 ulps of |result|', worst: worst.value, samples: worst.count, bound: 1 });
+    report({ module: 'quat', fn: 'normalize', inputs: '10^4 random, |q| in 1e-30..1e30', metric: 'float32 ulps of |result|', worst: worst.value,
+      samples: worst.count, bound: 1 });
     const z = quat.normalize(new Float32Array(4), [0, 0, 0, 0]);
     expectNoNaN(z, 'normalize(0)');
     expect(Array.from(z)).toEqual([0, 0, 0, 0]);
@@ -151,7 +154,8 @@ describe('quat.fromAxisAngle and getAxisAngle', () => {
     }
     worstAngle.expectAtMost(1e-14, 'getAxisAngle angle (relative)');
     worstAxis.expectAtMost(1e-15, 'getAxisAngle axis');
-    report({ module: 'quat', fn: 'getAxisAngle', inputs: '10^4 random + 1e-7..1 rad + w > 1', metric: 'relative angle error', worst: worstAngle.value, samples: worstAngle.count, bound: 1e-14 });
+    report({ module: 'quat', fn: 'getAxisAngle', inputs: '10^4 random + 1e-7..1 rad + w > 1', metric: 'relative angle error', worst: worstAngle.value,
+      samples: worstAngle.count, bound: 1e-14 });
   });
   it('getAxisAngle of the identity is angle 0 about (1, 0, 0); of [tiny, 1.0000001] it is finite', () => {
     const axis = [0, 0, 0];
@@ -203,7 +207,8 @@ describe('quat.fromEuler and toEuler', () => {
         worst.add(O.rotationAngleFast(q, back), [order, ang]);
       }
       worst.expectAtMost(1e-7, `toEuler round trip ${order}`);
-      report({ module: 'quat', fn: 'toEuler', inputs: `order ${order}: 4000 random, half within 1e-10..0.1 of ±90°`, metric: 'rotation angle of the round trip (rad)', worst: worst.value, samples: worst.count, bound: 1e-7 });
+      report({ module: 'quat', fn: 'toEuler', inputs: `order ${order}: 4000 random, half within 1e-10..0.1 of ±90°`,
+        metric: 'rotation angle of the round trip (rad)', worst: worst.value, samples: worst.count, bound: 1e-7 });
     }
   });
 });
@@ -227,7 +232,8 @@ describe('quat.fromMat3', () => {
       worst.add(O.rotationAngleFast(q, out), q);
     }
     worst.expectAtMost(3e-7, 'fromMat3');
-    report({ module: 'quat', fn: 'fromMat3', inputs: '10^4 random + near/at 180°, float32 matrix', metric: 'rotation angle error (rad)', worst: worst.value, samples: worst.count, bound: 3e-7 });
+    report({ module: 'quat', fn: 'fromMat3', inputs: '10^4 random + near/at 180°, float32 matrix', metric: 'rotation angle error (rad)', worst: worst.value,
+      samples: worst.count, bound: 3e-7 });
   });
   it('handles the three axis half turns and the identity exactly', () => {
     const out = [0, 0, 0, 0];
@@ -257,7 +263,8 @@ describe('quat.rotateVec3', () => {
       worst.add(ulpErrorOfMagnitude(out, O.rotateSandwich(O.normalize4(q), v)), [q, v]);
     }
     worst.expectAtMost(3, 'rotateVec3');
-    report({ module: 'quat', fn: 'rotateVec3', inputs: '10^4 random float32 unit q', metric: 'float32 ulps of |result|', worst: worst.value, samples: worst.count, bound: 3, note: 'float32 q is unit to ~1e-7; the cheap form scales Rv − v by |q|²' });
+    report({ module: 'quat', fn: 'rotateVec3', inputs: '10^4 random float32 unit q', metric: 'float32 ulps of |result|', worst: worst.value,
+      samples: worst.count, bound: 3, note: 'float32 q is unit to ~1e-7; the cheap form scales Rv − v by |q|²' });
   });
   it('is within 1 ulp of the sandwich when q is unit in double', () => {
     const rng = new Rng(21);
@@ -315,7 +322,8 @@ describe('quat.slerp and nlerp', () => {
   });
   it('slerp and nlerp of non-unit or zero quaternions are finite, never NaN', () => {
     const out = new Float32Array(4);
-    const cases: number[][][] = [[[0, 0, 0, 1], [0, 0, 0, -3]], [[0, 0, 0, 0], [0, 0, 0, 0]], [[0, 0, 0, 0], [1, 0, 0, 0]], [[5, 0, 0, 0], [0, 5, 0, 0]], [[1e-30, 0, 0, 0], [0, 0, 0, 1e-30]]];
+    const cases: number[][][] = [[[0, 0, 0, 1], [0, 0, 0, -3]], [[0, 0, 0, 0], [0, 0, 0, 0]], [[0, 0, 0, 0], [1, 0, 0, 0]], [[5, 0, 0, 0], [0, 5, 0, 0]],
+      [[1e-30, 0, 0, 0], [0, 0, 0, 1e-30]]];
     for (const [a, b] of cases) {
       for (const t of [0, 0.25, 0.5, 1]) {
         expectNoNaN(quat.slerp(out, a, b, t), `slerp(${a}, ${b}, ${t})`);
@@ -360,8 +368,10 @@ describe('quat.angle', () => {
     }
     worst.expectAtMost(1e-8, 'angle (relative)');
     worstAbs.expectAtMost(1e-15, 'angle (absolute)');
-    report({ module: 'quat', fn: 'angle', inputs: '10^4 random + 1e-7..3 rad', metric: 'relative error', worst: worst.value, samples: worst.count, bound: 1e-8 });
-    report({ module: 'quat', fn: 'angle', inputs: '10^4 random + 1e-7..3 rad', metric: 'absolute error (rad)', worst: worstAbs.value, samples: worstAbs.count, bound: 1e-15 });
+    report({ module: 'quat', fn: 'angle', inputs: '10^4 random + 1e-7..3 rad', metric: 'relative error', worst: worst.value,
+      samples: worst.count, bound: 1e-8 });
+    report({ module: 'quat', fn: 'angle', inputs: '10^4 random + 1e-7..3 rad', metric: 'absolute error (rad)', worst: worstAbs.value,
+      samples: worstAbs.count, bound: 1e-15 });
   });
   it('gives 0 for q vs q and q vs −q, and 0 (not NaN) for a zero quaternion', () => {
     const rng = new Rng(26);
@@ -412,7 +422,8 @@ describe('quat.rotationTo', () => {
       worst.add(err, [a, b]);
     }
     worst.expectAtMost(3e-7, 'rotationTo');
-    report({ module: 'quat', fn: 'rotationTo', inputs: '10^4 random + antiparallel within 0..1e-1', metric: 'angle between q·a and b (rad)', worst: worst.value, samples: worst.count, bound: 3e-7 });
+    report({ module: 'quat', fn: 'rotationTo', inputs: '10^4 random + antiparallel within 0..1e-1', metric: 'angle between q·a and b (rad)', worst: worst.value,
+      samples: worst.count, bound: 3e-7 });
   });
   it('gives the identity for a zero vector or equal vectors', () => {
     expect(quat.rotationTo([9, 9, 9, 9], [0, 0, 0], [1, 0, 0])).toEqual([0, 0, 0, 1]);

@@ -179,7 +179,8 @@ describe('vec3 accuracy against exact and float64 oracles', () => {
       worst.add(ulps(got, dotExact(a, b)), [a, b]);
     }
     worst.expectAtMost(1, 'dot');
-    report({ module: 'vec3', fn: 'dot', inputs: '10^4 random + structured + near-parallel', metric: 'float32 ulps of the exact value (double result)', worst: worst.value, samples: worst.count, bound: 1 });
+    report({ module: 'vec3', fn: 'dot', inputs: '10^4 random + structured + near-parallel', metric: 'float32 ulps of the exact value (double result)',
+      worst: worst.value, samples: worst.count, bound: 1 });
   });
 
   it('dot under cancellation (near-perpendicular pairs) errs by at most 2⁻⁵² · Σ|aᵢbᵢ|', () => {
@@ -199,7 +200,8 @@ describe('vec3 accuracy against exact and float64 oracles', () => {
       strict.add(ulps(got, want), [a, b]);
     }
     rel.expectAtMost(1, 'dot cancellation');
-    report({ module: 'vec3', fn: 'dot', inputs: '10^4 near-perpendicular pairs', metric: 'error / (2^-52 · Σ|a_i b_i|)', worst: rel.value, samples: rel.count, bound: 1, note: `strict float32 ulps of the exact value there: ${strict.value.toPrecision(3)}` });
+    report({ module: 'vec3', fn: 'dot', inputs: '10^4 near-perpendicular pairs', metric: 'error / (2^-52 · Σ|a_i b_i|)', worst: rel.value, samples: rel.count,
+      bound: 1, note: `strict float32 ulps of the exact value there: ${strict.value.toPrecision(3)}` });
   });
 
   it('cross is within 1 float32 ulp per component of the exact cross product', () => {
@@ -210,7 +212,8 @@ describe('vec3 accuracy against exact and float64 oracles', () => {
       worst.add(perComponent(out, crossExact(a, b)), [a, b]);
     }
     worst.expectAtMost(1, 'cross');
-    report({ module: 'vec3', fn: 'cross', inputs: '10^4 random + structured + near-parallel', metric: 'float32 ulps per component (exact BigInt reference)', worst: worst.value, samples: worst.count, bound: 1 });
+    report({ module: 'vec3', fn: 'cross', inputs: '10^4 random + structured + near-parallel', metric: 'float32 ulps per component (exact BigInt reference)',
+      worst: worst.value, samples: worst.count, bound: 1 });
   });
 
   it('length is within 1 float32 ulp of the exact length, from 1e-45 to 3.4e38', () => {
@@ -224,7 +227,8 @@ describe('vec3 accuracy against exact and float64 oracles', () => {
       worst.add(ulps(got, lengthOracle(a)), a);
     }
     worst.expectAtMost(1, 'length');
-    report({ module: 'vec3', fn: 'length', inputs: '10^4 random (1e-44..3e38) + structured', metric: 'float32 ulps of the exact value (double result)', worst: worst.value, samples: worst.count, bound: 1 });
+    report({ module: 'vec3', fn: 'length', inputs: '10^4 random (1e-44..3e38) + structured', metric: 'float32 ulps of the exact value (double result)',
+      worst: worst.value, samples: worst.count, bound: 1 });
   });
 
   it('normalize is within 1 float32 ulp per component and exactly 0 for the zero vector', () => {
@@ -240,7 +244,8 @@ describe('vec3 accuracy against exact and float64 oracles', () => {
     }
     worst.expectAtMost(1, 'normalize');
     expect(Array.from(vec3.normalize(out, [0, 0, 0]))).toEqual([0, 0, 0]);
-    report({ module: 'vec3', fn: 'normalize', inputs: '10^4 random (1e-44..3e38) + structured', metric: 'float32 ulps per component', worst: worst.value, samples: worst.count, bound: 1 });
+    report({ module: 'vec3', fn: 'normalize', inputs: '10^4 random (1e-44..3e38) + structured', metric: 'float32 ulps per component', worst: worst.value,
+      samples: worst.count, bound: 1 });
   });
 
   it('angle is within 1e-15 relative of the exact-product reference and agrees with Kahan’s formula', () => {
@@ -258,7 +263,8 @@ describe('vec3 accuracy against exact and float64 oracles', () => {
     kahan.expectAtMost(2e-15, 'angle vs Kahan (absolute)');
     expect(vec3.angle([0, 0, 0], [-1, -1, -1])).toBe(0);
     expect(vec3.angle([-0, -0, -0], [1, 2, 3])).toBe(0);
-    report({ module: 'vec3', fn: 'angle', inputs: '10^4 random + structured + near-parallel', metric: 'relative error (radians)', worst: worst.value, samples: worst.count, bound: 1e-15, note: `absolute difference from Kahan's 2·atan2(|â−b̂|, |â+b̂|) in double: ${kahan.value.toPrecision(3)} rad` });
+    report({ module: 'vec3', fn: 'angle', inputs: '10^4 random + structured + near-parallel', metric: 'relative error (radians)', worst: worst.value,
+      samples: worst.count, bound: 1e-15, note: `absolute difference from Kahan's 2·atan2(|â−b̂|, |â+b̂|) in double: ${kahan.value.toPrecision(3)} rad` });
   });
 
   it('transformPoint is within 1 float32 ulp of the exact M·p / w', () => {
@@ -275,7 +281,8 @@ describe('vec3 accuracy against exact and float64 oracles', () => {
       worst.add(ulpErrorOfMagnitude(out, transformPointExact(p, m)!), [p, m]);
     }
     worst.expectAtMost(1, 'transformPoint');
-    report({ module: 'vec3', fn: 'transformPoint', inputs: '10^4 affine / projective / perspective', metric: "float32 ulps of the result's magnitude (exact BigInt reference)", worst: worst.value, samples: worst.count, bound: 1 });
+    report({ module: 'vec3', fn: 'transformPoint', inputs: '10^4 affine / projective / perspective',
+      metric: "float32 ulps of the result's magnitude (exact BigInt reference)", worst: worst.value, samples: worst.count, bound: 1 });
   });
 
   it('transformPoint at w = 0 gives signed infinities and zeros, never NaN', () => {
@@ -311,7 +318,8 @@ describe('vec3 accuracy against exact and float64 oracles', () => {
     worst.expectAtMost(1, 'transformVector');
     const t = new Float32Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 5, 6, 7, 1]);
     expect(Array.from(vec3.transformVector(out, [1, 2, 3], t))).toEqual([1, 2, 3]);
-    report({ module: 'vec3', fn: 'transformVector', inputs: '10^4 affine / projective, uniform and log-magnitude vectors', metric: "float32 ulps of the result's magnitude (exact BigInt reference)", worst: worst.value, samples: worst.count, bound: 1 });
+    report({ module: 'vec3', fn: 'transformVector', inputs: '10^4 affine / projective, uniform and log-magnitude vectors',
+      metric: "float32 ulps of the result's magnitude (exact BigInt reference)", worst: worst.value, samples: worst.count, bound: 1 });
   });
 
   it('transformNormal is the normalized inverse transpose within 1 float32 ulp', () => {
@@ -337,7 +345,9 @@ describe('vec3 accuracy against exact and float64 oracles', () => {
     }
     worst.expectAtMost(1, 'transformNormal');
     perp.expectAtMost(1e-5, 'transformNormal perpendicularity');
-    report({ module: 'vec3', fn: 'transformNormal', inputs: '10^4 random affine (|det| ≥ 0.05), unit normals', metric: "float32 ulps of the result's magnitude (float64 Gauss–Jordan inverse transpose)", worst: worst.value, samples: worst.count, bound: 1, note: `|n'·(M t)| for tangents t: ${perp.value.toPrecision(3)}` });
+    report({ module: 'vec3', fn: 'transformNormal', inputs: '10^4 random affine (|det| ≥ 0.05), unit normals',
+      metric: "float32 ulps of the result's magnitude (float64 Gauss–Jordan inverse transpose)", worst: worst.value, samples: worst.count, bound: 1,
+      note: `|n'·(M t)| for tangents t: ${perp.value.toPrecision(3)}` });
   });
 
   it('transformQuat is within 1 float32 ulp of its formula evaluated exactly, and within 4 of q v q⁻¹', () => {
@@ -355,7 +365,9 @@ describe('vec3 accuracy against exact and float64 oracles', () => {
     }
     worst.expectAtMost(1, 'transformQuat (formula)');
     rot.expectAtMost(4, 'transformQuat (rotation by q/|q|)');
-    report({ module: 'vec3', fn: 'transformQuat', inputs: '10^4 random float32 unit quaternions', metric: "float32 ulps of the result's magnitude (exact formula)", worst: worst.value, samples: worst.count, bound: 1, note: `vs the rotation q v q⁻¹ (|q| ≠ 1 by float32 rounding): ${rot.value.toPrecision(3)} ulps` });
+    report({ module: 'vec3', fn: 'transformQuat', inputs: '10^4 random float32 unit quaternions',
+      metric: "float32 ulps of the result's magnitude (exact formula)", worst: worst.value, samples: worst.count, bound: 1,
+      note: `vs the rotation q v q⁻¹ (|q| ≠ 1 by float32 rounding): ${rot.value.toPrecision(3)} ulps` });
   });
 
   it('triangleNormal is within 1 float32 ulp of the exact normal and 0 for degenerate triangles', () => {
@@ -375,7 +387,8 @@ describe('vec3 accuracy against exact and float64 oracles', () => {
     expect(Array.from(vec3.triangleNormal(out, [0, 0, 0], [1, 0, 0], [0, 1, 0]))).toEqual([0, 0, 1]);
     expect(Array.from(vec3.triangleNormal(out, [1, 2, 3], [1, 2, 3], [4, 5, 6]))).toEqual([0, 0, 0]);
     expect(Array.from(vec3.triangleNormal(out, [0, 0, 0], [1, 1, 1], [2, 2, 2]))).toEqual([0, 0, 0]);
-    report({ module: 'vec3', fn: 'triangleNormal', inputs: '10^4 random triangles, sizes 1e-4..1e2 at offsets up to 100', metric: "float32 ulps of the result's magnitude (exact BigInt reference)", worst: worst.value, samples: worst.count, bound: 1 });
+    report({ module: 'vec3', fn: 'triangleNormal', inputs: '10^4 random triangles, sizes 1e-4..1e2 at offsets up to 100',
+      metric: "float32 ulps of the result's magnitude (exact BigInt reference)", worst: worst.value, samples: worst.count, bound: 1 });
   });
 });
 
@@ -429,8 +442,11 @@ describe('vec3 accuracy on structured inputs (axes, zeros, 1e-30, 1e30, denormal
     expect(pts.count).toBeGreaterThan(500);
     pts.expectAtMost(1, 'transformPoint (structured)');
     vecs.expectAtMost(1, 'transformVector (structured)');
-    report({ module: 'vec3', fn: 'transformPoint', inputs: `${pts.count} structured matrix × vector pairs`, metric: "float32 ulps of the result's magnitude (exact BigInt reference)", worst: pts.value, samples: pts.count, bound: 1, note: `${skipped} pairs whose exact image overflows float32 not measured` });
-    report({ module: 'vec3', fn: 'transformVector', inputs: `${vecs.count} structured matrix × vector pairs`, metric: "float32 ulps of the result's magnitude (exact BigInt reference)", worst: vecs.value, samples: vecs.count, bound: 1 });
+    report({ module: 'vec3', fn: 'transformPoint', inputs: `${pts.count} structured matrix × vector pairs`,
+      metric: "float32 ulps of the result's magnitude (exact BigInt reference)", worst: pts.value, samples: pts.count, bound: 1,
+      note: `${skipped} pairs whose exact image overflows float32 not measured` });
+    report({ module: 'vec3', fn: 'transformVector', inputs: `${vecs.count} structured matrix × vector pairs`,
+      metric: "float32 ulps of the result's magnitude (exact BigInt reference)", worst: vecs.value, samples: vecs.count, bound: 1 });
   });
 
   it('dot, cross, length and normalize are within 1 ulp of exact on structured pairs', () => {
@@ -510,7 +526,8 @@ describe('Vec3 class', () => {
     const m = rng.projective(), q = rng.quat();
     const a = rng.vec3(), b = rng.vec3();
     const v = Vec3.from(a);
-    const r = v.add(b).scale(2).cross(a).normalize().transformPoint(m).transformVector(m).transformNormal(m).transformQuat(q).lerp(b, 0.25).sub(a).multiply(b).min(a).max(b).negate().scaleAndAdd(a, 3);
+    const r = v.add(b).scale(2).cross(a).normalize().transformPoint(m).transformVector(m).transformNormal(m).transformQuat(q).lerp(b,
+      0.25).sub(a).multiply(b).min(a).max(b).negate().scaleAndAdd(a, 3);
     expect(r).toBe(v);
     const w = new Float32Array(3);
     vec3.add(w, a, b); vec3.scale(w, w, 2); vec3.cross(w, w, a); vec3.normalize(w, w);
@@ -580,7 +597,8 @@ describe('vec3.splitHighLow (a double as a float32 high/low pair)', () => {
       }
     }
     w.expectAtMost(2 ** -48, 'relative error of high + low');
-    report({ module: 'vec3', fn: 'splitHighLow', inputs: '24000 doubles with 53-bit significands, |v| 1e-30…1e30', metric: '|high + low − v| / |v|, exact (high + low added in double)', worst: w.value, samples: w.count, bound: 2 ** -48 });
+    report({ module: 'vec3', fn: 'splitHighLow', inputs: '24000 doubles with 53-bit significands, |v| 1e-30…1e30',
+      metric: '|high + low − v| / |v|, exact (high + low added in double)', worst: w.value, samples: w.count, bound: 2 ** -48 });
   });
 
   it('exact when v is a float32 (low = 0) or has at most 48 significant bits', () => {

@@ -37,7 +37,8 @@ const value = fc.oneof({ weight: 3, arbitrary: fc.float({ min: -100, max: 100, n
 const angle = fc.double({ min: -1e4, max: 1e4, noNaN: true });
 const ORDERS = ['xyz', 'xzy', 'yxz', 'yzx', 'zxy', 'zyx'] as const;
 const arb = (k: Kind): fc.Arbitrary<unknown> =>
-  k === 's' ? value : k === 'a' ? angle : k === 'o' ? fc.constantFrom(...ORDERS) : fc.array(value, { minLength: k, maxLength: k }).map((a) => Float32Array.from(a));
+  k === 's' ? value : k === 'a' ? angle : k === 'o' ? fc.constantFrom(...ORDERS) : fc.array(value,
+    { minLength: k, maxLength: k }).map((a) => Float32Array.from(a));
 
 const fns: Fn[] = [];
 const add = (name: string, outs: number[], args: Kind[], call: Fn['call'], noNaN = true) => fns.push({ name, outs, args, call, noNaN });
@@ -113,7 +114,8 @@ type Out = Float32Array | Float64Array | number[];
 const make = (kind: 'f32' | 'f64' | 'arr', n: number, fill = 0): Out =>
   kind === 'f32' ? new Float32Array(n).fill(fill) : kind === 'f64' ? new Float64Array(n).fill(fill) : new Array<number>(n).fill(fill);
 const bitsEqual = (a: ArrayLike<number>, b: ArrayLike<number>) => a.length === b.length && Array.from(a).every((x, i) => Object.is(x, b[i]));
-const snapshot = (outs: Out[], r: unknown) => [...outs.flatMap((o) => Array.from(o)), ...(typeof r === 'number' ? [r] : typeof r === 'boolean' ? [Number(r)] : [])];
+const snapshot = (outs: Out[], r: unknown) => [...outs.flatMap((o) => Array.from(o)),
+  ...(typeof r === 'number' ? [r] : typeof r === 'boolean' ? [Number(r)] : [])];
 const clone = (a: unknown) => (a instanceof Float32Array ? a.slice() : a);
 
 describe('core fuzz', () => {
@@ -171,7 +173,8 @@ describe('core fuzz', () => {
 
 describe('core fuzz: failure contracts', () => {
   const singular = (n: 3 | 4) =>
-    fc.tuple(fc.array(value, { minLength: n * n, maxLength: n * n }), fc.integer({ min: 0, max: n - 1 }), fc.integer({ min: 0, max: n - 1 })).map(([v, c, d]) => {
+    fc.tuple(fc.array(value, { minLength: n * n, maxLength: n * n }), fc.integer({ min: 0, max: n - 1 }),
+      fc.integer({ min: 0, max: n - 1 })).map(([v, c, d]) => {
       const m = Float32Array.from(v);
       // a repeated column: exactly singular
       const e = d === c ? (c + 1) % n : d;
@@ -219,7 +222,8 @@ describe('core fuzz: failure contracts', () => {
     it(`new ${name}, ${name}.from and ${name}.fromJSON store numbers or throw TypeError/RangeError`, () => {
       fc.assert(
         fc.property(fc.array(wild, { maxLength: 17 }), wild, (args, one) =>
-          storesOrThrows(() => ctor(...args), n) && storesOrThrows(() => ctor(one), n) && storesOrThrows(() => from(one), n) && storesOrThrows(() => fromJSON(one), n)),
+          storesOrThrows(() => ctor(...args), n) && storesOrThrows(() => ctor(one), n) && storesOrThrows(() => from(one),
+            n) && storesOrThrows(() => fromJSON(one), n)),
         { seed: SEED, numRuns: 300 },
       );
     });

@@ -43,7 +43,8 @@ const seeded = fc.tuple(fc.integer({ min: 0, max: 1 << 30 }), fc.integer({ min: 
   return k === 2 ? randomProjective(rng) : randomAffine(rng, k === 1);
 });
 const matrix = fc.oneof(affine, seeded);
-const rayArb = fc.tuple(vec(1e3), vec(10), fc.oneof(fc.constant(Infinity), f32(1e4))).map(([o, d, t]) => ({ origin: Float32Array.from(o), direction: Float32Array.from(d), tMax: t }));
+const rayArb = fc.tuple(vec(1e3), vec(10),
+  fc.oneof(fc.constant(Infinity), f32(1e4))).map(([o, d, t]) => ({ origin: Float32Array.from(o), direction: Float32Array.from(d), tMax: t }));
 /** Out arrays of each type the docs promise. */
 const outTypes: [string, (n: number) => Float32Array | Float64Array | number[]][] = [
   ['Float32Array', (n) => new Float32Array(n)],
@@ -75,7 +76,8 @@ describe('fuzz: ray', () => {
   });
 
   it('Ray survives JSON bit for bit', () => {
-    run(fc.property(rayArb, (r) => sameBits(Ray.fromJSON(JSON.parse(JSON.stringify(new Ray(r.origin, r.direction, r.tMax)))).data, new Ray(r.origin, r.direction, r.tMax).data)));
+    run(fc.property(rayArb, (r) => sameBits(Ray.fromJSON(JSON.parse(JSON.stringify(new Ray(r.origin, r.direction, r.tMax)))).data,
+      new Ray(r.origin, r.direction, r.tMax).data)));
   });
 
   it('the constructor throws TypeError for a NaN entry and RangeError for a wrong length', () => {
@@ -114,8 +116,10 @@ describe('fuzz: aabb', () => {
   });
 
   it('transform at extreme magnitudes (to 3e38): no NaN, and float32 contains the double bound', () => {
-    const big = fc.tuple(vec(3e38), vec(3e38)).map(([a, b]) => ({ min: Float32Array.from(a, (v, i) => Math.min(v, b[i])), max: Float32Array.from(a, (v, i) => Math.max(v, b[i])) }));
-    const bigM = fc.tuple(fc.array(f32(3e38), { minLength: 9, maxLength: 9 }), vec(3e38)).map(([r, t]) => Float32Array.of(r[0], r[1], r[2], 0, r[3], r[4], r[5], 0, r[6], r[7], r[8], 0, t[0], t[1], t[2], 1));
+    const big = fc.tuple(vec(3e38),
+      vec(3e38)).map(([a, b]) => ({ min: Float32Array.from(a, (v, i) => Math.min(v, b[i])), max: Float32Array.from(a, (v, i) => Math.max(v, b[i])) }));
+    const bigM = fc.tuple(fc.array(f32(3e38), { minLength: 9, maxLength: 9 }),
+      vec(3e38)).map(([r, t]) => Float32Array.of(r[0], r[1], r[2], 0, r[3], r[4], r[5], 0, r[6], r[7], r[8], 0, t[0], t[1], t[2], 1));
     run(fc.property(big, fc.oneof(bigM, seeded), (b, m) => {
       const r32 = aabb.transform(new AABB(), b, m);
       const r64 = aabb.transform({ min: new Float64Array(3), max: new Float64Array(3) }, b, m);
@@ -253,7 +257,8 @@ describe('fuzz: normals', () => {
   });
 
   it('a bad index (negative, non-integer, NaN, out of range) is a RangeError', () => {
-    run(fc.property(mesh, fc.oneof(fc.integer({ max: -1 }), fc.constant(NaN), fc.constant(0.5), fc.integer({ min: 1000, max: 1e6 })), ({ positions, indices }, bad) => {
+    run(fc.property(mesh, fc.oneof(fc.integer({ max: -1 }), fc.constant(NaN), fc.constant(0.5), fc.integer({ min: 1000, max: 1e6 })),
+      ({ positions, indices }, bad) => {
       const ix = Array.from(indices);
       ix[0] = bad;
       try { normals.vertexNormals(new Float32Array(positions.length), positions, ix); return false; } catch (e) { return e instanceof RangeError; }
@@ -296,7 +301,8 @@ describe('fuzz: batch', () => {
   });
 
   it('a count that is not an integer within every array is a RangeError in every kernel', () => {
-    run(fc.property(boxes, fc.oneof(fc.integer({ min: -5, max: -1 }), fc.integer({ min: 9, max: 100 }), fc.double({ min: 0.1, max: 8, noInteger: true }), fc.constant(NaN)), (bs, count) => {
+    run(fc.property(boxes, fc.oneof(fc.integer({ min: -5, max: -1 }), fc.integer({ min: 9, max: 100 }), fc.double({ min: 0.1, max: 8, noInteger: true }),
+      fc.constant(NaN)), (bs, count) => {
       const n = bs.length / 6;
       if (Number.isInteger(count) && count >= 0 && count <= n) return true;
       const m = randomAffine(new Rng(1));
@@ -347,7 +353,9 @@ describe('fuzz: animate', () => {
 
   it('a key of the wrong shape is a RangeError or TypeError', () => {
     run(fc.property(fc.array(f32(10), { maxLength: 20 }), (k) => {
-      try { new AnimatedTransform(k, 0, k, 1); return k.length === 16 && k[3] === 0 && k[7] === 0 && k[11] === 0 && k[15] === 1; } catch (e) { return e instanceof RangeError || e instanceof TypeError; }
+      try { new AnimatedTransform(k, 0, k,
+        1); return k.length === 16 && k[3] === 0 && k[7] === 0 && k[11] === 0 &&
+        k[15] === 1; } catch (e) { return e instanceof RangeError || e instanceof TypeError; }
     }), 100);
   });
 });

@@ -131,7 +131,8 @@ describe('aabb.transform', () => {
       worst.add(boxUlps(out, want), { box, m });
     }
     worst.expectAtMost(2, 'affine box transform, outward float32 vs float64 8 corners (float32 ulps)');
-    report({ module: 'aabb', fn: 'transform', inputs: '2·10^4 random affine (half mirrored) × random boxes', metric: 'float32 ulps outside the float64 8-corner box (outward rounding)', worst: worst.value, samples: worst.count, bound: 2 });
+    report({ module: 'aabb', fn: 'transform', inputs: '2·10^4 random affine (half mirrored) × random boxes',
+      metric: 'float32 ulps outside the float64 8-corner box (outward rounding)', worst: worst.value, samples: worst.count, bound: 2 });
   });
 
   it('into a Float64Array equals the float64 eight-corner box for projective matrices (box on one side of w = 0)', () => {
@@ -178,7 +179,9 @@ describe('aabb.transform', () => {
       worst.add(boxUlps(out, want), { box, m });
     }
     worst.expectAtMost(2, 'projective box transform, outward float32 vs float64 8 corners (float32 ulps)');
-    report({ module: 'aabb', fn: 'transform', inputs: `2·10^4 perspective·view × random boxes (${bounded} bounded)`, metric: 'float32 ulps outside the float64 8-corner box (outward rounding)', worst: worst.value, samples: worst.count, bound: 2, note: 'boxes reaching w = 0 give the infinite box' });
+    report({ module: 'aabb', fn: 'transform', inputs: `2·10^4 perspective·view × random boxes (${bounded} bounded)`,
+      metric: 'float32 ulps outside the float64 8-corner box (outward rounding)', worst: worst.value, samples: worst.count, bound: 2,
+      note: 'boxes reaching w = 0 give the infinite box' });
   });
 
   it('a box behind the eye (all w < 0) is still bounded by its divided corners', () => {
@@ -398,7 +401,8 @@ describe('aabb.transform contains the exact image (exact rational oracle)', { ti
     expect(affine).toBe(5000);
     expect(bounded).toBeGreaterThan(2000);
     expect(failures).toBe(0);
-    report({ module: 'aabb', fn: 'transform', inputs: `10^4 boxes: 5000 affine, 5000 perspective·view (${bounded} bounded)`, metric: 'boxes not containing the exact image (exact rational oracle)', worst: failures, samples: all.length, bound: 0 });
+    report({ module: 'aabb', fn: 'transform', inputs: `10^4 boxes: 5000 affine, 5000 perspective·view (${bounded} bounded)`,
+      metric: 'boxes not containing the exact image (exact rational oracle)', worst: failures, samples: all.length, bound: 0 });
   });
 
   it('batch.transformBoxes into a Float32Array contains the exact image too', () => {

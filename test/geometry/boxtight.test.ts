@@ -42,7 +42,8 @@ describe('aabb.transform into float32 is the tightest conservative box (exact ra
     }
     expect(Object.fromEntries(failing)).toEqual({});
     expect(faces).toBe(0);
-    report({ module: 'aabb', fn: 'transform', inputs: '1.8·10^4 float32 boxes × affine float32 matrices (nine regimes, adversarial included)', metric: 'faces not the tightest float32 bound of the exact image (exact rational oracle)', worst: faces, samples: 6 * all.length, bound: 0 });
+    report({ module: 'aabb', fn: 'transform', inputs: '1.8·10^4 float32 boxes × affine float32 matrices (nine regimes, adversarial included)',
+      metric: 'faces not the tightest float32 bound of the exact image (exact rational oracle)', worst: faces, samples: 6 * all.length, bound: 0 });
   });
 
   it('the regimes reach the cold paths: bounds beyond the float32 range, subnormal bounds, cancelled sums', () => {

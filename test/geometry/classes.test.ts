@@ -136,7 +136,8 @@ describe('util.inspect shows named parts', () => {
   });
 
   it('OBB { center, halfExtents, rotation }', () => {
-    expect(inspect(new OBB([1, 2, 3], [1, 1, 1]))).toBe('OBB { center: Vec3(1, 2, 3), halfExtents: Vec3(1, 1, 1), rotation: Mat3(\n  1, 0, 0,\n  0, 1, 0,\n  0, 0, 1\n) }');
+    expect(inspect(new OBB([1, 2, 3],
+      [1, 1, 1]))).toBe('OBB { center: Vec3(1, 2, 3), halfExtents: Vec3(1, 1, 1), rotation: Mat3(\n  1, 0, 0,\n  0, 1, 0,\n  0, 0, 1\n) }');
   });
 
   it('OBB rotation prints as Mat3 does (rows, float32 shortest)', () => {

@@ -55,7 +55,8 @@ interface CaseErrors {
 
 function run(depth: DepthConvention, kind: Kind, seed: number): CaseErrors {
   const rng = new Rng(seed);
-  const e: CaseErrors = { angle: new Worst(), angleF64Inverse: new Worst(), origin: new Worst(), tMax: new Worst(), angle64: new Worst(), infiniteTMax: 0, samples: 0 };
+  const e: CaseErrors = { angle: new Worst(), angleF64Inverse: new Worst(), origin: new Worst(), tMax: new Worst(), angle64: new Worst(),
+    infiniteTMax: 0, samples: 0 };
   const ray = new Ray();
   const ray64 = { origin: new Float64Array(3), direction: new Float64Array(3), tMax: 0 };
   const V = new Float32Array(16), VP = new Float32Array(16), inv = new Float32Array(16), invD = new Float64Array(16);
@@ -113,12 +114,20 @@ describe('ray.fromNDC', () => {
         if (kind === 'perspective ∞') expect(e.infiniteTMax, 'tMax = Infinity for an infinite far plane').toBe(e.samples);
         else e.tMax.expectAtMost(kind === 'ortho' ? 1e-5 : depth === 'reverseZ' ? 1e-4 : 0.05, `${depth} ${kind}: relative tMax error`);
         const vs = 'vs the camera in float64';
-        report({ module: 'ray', fn: 'fromNDC', inputs, metric: `direction angle error, radians (float32 view, projection and inverse ${vs})`, worst: e.angle.value, samples: e.angle.count, bound });
-        report({ module: 'ray', fn: 'fromNDC, Float64Array inverse', inputs, metric: `direction angle error, radians (float32 view and projection, mat4.invert into a Float64Array, ${vs})`, worst: e.angleF64Inverse.value, samples: e.angleF64Inverse.count, bound: 3e-7 });
-        report({ module: 'ray', fn: 'fromNDC (own arithmetic)', inputs, metric: 'direction angle error, radians (double inverse of the same matrix vs its float64 unprojection)', worst: e.angle64.value, samples: e.angle64.count, bound: 1e-12 });
-        report({ module: 'ray', fn: 'fromNDC origin', inputs, metric: 'origin distance to the near-plane point / (|eye| + near) (float32 pipeline)', worst: e.origin.value, samples: e.origin.count });
-        if (kind !== 'perspective ∞') report({ module: 'ray', fn: 'fromNDC tMax', inputs, metric: 'relative error of tMax (float32 pipeline)', worst: e.tMax.value, samples: e.tMax.count });
-        else report({ module: 'ray', fn: 'fromNDC tMax', inputs, metric: 'tMax = Infinity (count of finite or NaN tMax)', worst: e.samples - e.infiniteTMax, samples: e.samples, bound: 0 });
+        report({ module: 'ray', fn: 'fromNDC', inputs, metric: `direction angle error, radians (float32 view, projection and inverse ${vs})`,
+          worst: e.angle.value, samples: e.angle.count, bound });
+        report({ module: 'ray', fn: 'fromNDC, Float64Array inverse', inputs,
+          metric: `direction angle error, radians (float32 view and projection, mat4.invert into a Float64Array, ${vs})`, worst: e.angleF64Inverse.value,
+          samples: e.angleF64Inverse.count, bound: 3e-7 });
+        report({ module: 'ray', fn: 'fromNDC (own arithmetic)', inputs,
+          metric: 'direction angle error, radians (double inverse of the same matrix vs its float64 unprojection)', worst: e.angle64.value,
+          samples: e.angle64.count, bound: 1e-12 });
+        report({ module: 'ray', fn: 'fromNDC origin', inputs, metric: 'origin distance to the near-plane point / (|eye| + near) (float32 pipeline)',
+          worst: e.origin.value, samples: e.origin.count });
+        if (kind !== 'perspective ∞') report({ module: 'ray', fn: 'fromNDC tMax', inputs, metric: 'relative error of tMax (float32 pipeline)',
+          worst: e.tMax.value, samples: e.tMax.count });
+        else report({ module: 'ray', fn: 'fromNDC tMax', inputs, metric: 'tMax = Infinity (count of finite or NaN tMax)', worst: e.samples - e.infiniteTMax,
+          samples: e.samples, bound: 0 });
       });
     }
   }
@@ -209,7 +218,8 @@ describe('ray.fromCamera (the picking ray from the view and projection matrices 
   for (const depth of DEPTHS) {
     for (const offAxis of [false, true]) {
       const regime = `${depth}, ${offAxis ? 'off-axis' : 'symmetric'}, near 0.01–0.1, far 10^3–10^6 or ∞`;
-      it(`${regime}: fromCamera is within 3e-7 rad of the camera's ray in float64; the classes path (Mat4 view-projection and inverse, then fromNDC) is not`, () => {
+      it(`${regime}: fromCamera is within 3e-7 rad of the camera's ray in float64; the classes path (Mat4 view-projection and inverse, ` +
+        `then fromNDC) is not`, () => {
         const rng = new Rng(2500 + 10 * DEPTHS.indexOf(depth) + (offAxis ? 1 : 0));
         const classes = new Worst(), camera = new Worst();
         const ray = new Ray(), ray2 = new Ray();
@@ -235,8 +245,10 @@ describe('ray.fromCamera (the picking ray from the view and projection matrices 
         expect(classes.value, 'classes path worst angle error').toBeGreaterThan(camera.value);
         const inputs = `${CAMERAS} cameras × 17 NDC points, ${regime}`;
         const metric = 'direction angle error, radians (vs the camera in float64)';
-        report({ module: 'ray', fn: 'fromCamera', inputs, metric: `${metric}; Mat4 view and projection`, worst: camera.value, samples: camera.count, bound: 3e-7 });
-        report({ module: 'ray', fn: 'fromNDC, Mat4 classes path', inputs, metric: `${metric}; Mat4 view-projection (multiply), Mat4 inverse (invert), then fromNDC`, worst: classes.value, samples: classes.count });
+        report({ module: 'ray', fn: 'fromCamera', inputs, metric: `${metric}; Mat4 view and projection`, worst: camera.value,
+          samples: camera.count, bound: 3e-7 });
+        report({ module: 'ray', fn: 'fromNDC, Mat4 classes path', inputs,
+          metric: `${metric}; Mat4 view-projection (multiply), Mat4 inverse (invert), then fromNDC`, worst: classes.value, samples: classes.count });
       });
     }
   }
@@ -261,8 +273,11 @@ describe('ray.fromCamera (the picking ray from the view and projection matrices 
     camera.expectAtMost(3e-7, 'narrow off-axis: fromCamera angle error');
     expect(classes.value).toBeGreaterThan(100 * camera.value);
     const inputs = `${3 * CAMERAS} narrow off-axis cameras (NO, ZO, reverse-Z) × 17 NDC points`;
-    report({ module: 'ray', fn: 'fromCamera', inputs, metric: 'direction angle error, radians (vs the camera in float64); Mat4 view and projection', worst: camera.value, samples: camera.count, bound: 3e-7 });
-    report({ module: 'ray', fn: 'fromNDC, Mat4 classes path', inputs, metric: 'direction angle error, radians (vs the camera in float64); Mat4 view-projection and inverse, then fromNDC', worst: classes.value, samples: classes.count });
+    report({ module: 'ray', fn: 'fromCamera', inputs, metric: 'direction angle error, radians (vs the camera in float64); Mat4 view and projection',
+      worst: camera.value, samples: camera.count, bound: 3e-7 });
+    report({ module: 'ray', fn: 'fromNDC, Mat4 classes path', inputs,
+      metric: 'direction angle error, radians (vs the camera in float64); Mat4 view-projection and inverse, then fromNDC',
+      worst: classes.value, samples: classes.count });
   });
 
   it('any storage of the same matrices gives the same ray bit for bit: Mat4, Float32Array, Float64Array, number[]', () => {
@@ -271,7 +286,8 @@ describe('ray.fromCamera (the picking ray from the view and projection matrices 
       const cam = randomFrustumCamera(rng, c % 2 === 1);
       const view = mat4.lookAt(new Mat4(), cam.eye, cam.target, cam.up), proj = projectionOf('ZO', cam);
       const want = fromCamera(new Ray(), 0.25, -0.5, view, proj, 'ZO')!;
-      for (const [v, p] of [[Float32Array.from(view), Float32Array.from(proj)], [Float64Array.from(view), Float64Array.from(proj)], [Array.from(view), Array.from(proj)]] as const) {
+      for (const [v, p] of [[Float32Array.from(view), Float32Array.from(proj)], [Float64Array.from(view), Float64Array.from(proj)],
+        [Array.from(view), Array.from(proj)]] as const) {
         expect(fromCamera(new Ray(), 0.25, -0.5, v, p, 'ZO')!.data).toEqual(want.data);
       }
     }

@@ -62,7 +62,8 @@ describe('frustum.fromMatrix', () => {
 });
 
 describe('conservative culling against the exact clip volume', { timeout: 300_000 }, () => {
-  it(`never culls a box, sphere or OBB that meets the exact volume (${6 * BOXES} boxes, ${6 * SPHERES} spheres, ${6 * OBBS} OBBs at faces, edges and corners)`, () => {
+  it(`never culls a box, sphere or OBB that meets the exact volume (${6 * BOXES} boxes, ${6 * SPHERES} spheres, ${6 * OBBS} OBBs at ` +
+    `faces, edges and corners)`, () => {
     const placements: Placement[] = ['grazing', 'geometric'];
     const mk = () => ({ aabb: tally(), corner: tally(), sphere: tally(), obb: tally(), threeBox: tally(), threeSphere: tally() });
     const by = { grazing: mk(), geometric: mk() };
@@ -107,7 +108,8 @@ describe('conservative culling against the exact clip volume', { timeout: 300_00
         count(T.sphere, truth, fr.intersectsSphere(f, { center: c, radius: r }), certified);
         count(T.threeSphere, truth, tf.intersectsSphere(ts), certified);
       }
-      for (const o of adversarialOBBs(rng, s, OBBS / 2, placement)) count(T.obb, meets(V, obbSolid(o.center, o.halfExtents, o.rotation)), fr.intersectsOBB(f, o));
+      for (const o of adversarialOBBs(rng, s, OBBS / 2, placement)) count(T.obb,
+        meets(V, obbSolid(o.center, o.halfExtents, o.rotation)), fr.intersectsOBB(f, o));
     }
     const pct = (t: Tally) => `${((t.falseKeeps / Math.max(1, t.outside)) * 100).toFixed(2)} %`;
     const rows: [string, keyof ReturnType<typeof mk>, keyof ReturnType<typeof mk> | null, string][] = [

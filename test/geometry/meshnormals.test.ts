@@ -57,7 +57,8 @@ describe('triangleNormals', () => {
     for (let t = 0; t < 3 * n; t += 3) unitErr.add(Math.abs(norm(out.subarray(t, t + 3)) - 1));
     angle.expectAtMost(2e-7, 'angle to float64 normal (rad)');
     unitErr.expectAtMost(2e-7, '| |n| - 1 |');
-    report({ module: 'normals', fn: 'triangleNormals', inputs: '10^4 random triangles, |coords| 1e-3..1e3', metric: 'angle to float64 normal (rad)', worst: angle.value, samples: n, bound: 2e-7 });
+    report({ module: 'normals', fn: 'triangleNormals', inputs: '10^4 random triangles, |coords| 1e-3..1e3', metric: 'angle to float64 normal (rad)',
+      worst: angle.value, samples: n, bound: 2e-7 });
   });
 
   it('long slivers get the exact normal direction (double arithmetic, no float32 cancellation)', () => {
@@ -74,7 +75,8 @@ describe('triangleNormals', () => {
       angle.add(angleBetween(out, want), Array.from(p));
     }
     angle.expectAtMost(2e-7, 'sliver angle to exact cross product (rad)');
-    report({ module: 'normals', fn: 'triangleNormals', inputs: '2000 slivers 1e4 x 1e-3, |origin| <= 1e3', metric: 'angle to exact normal (rad)', worst: angle.value, samples: angle.count, bound: 2e-7, note: 'float32 storage, double arithmetic' });
+    report({ module: 'normals', fn: 'triangleNormals', inputs: '2000 slivers 1e4 x 1e-3, |origin| <= 1e3', metric: 'angle to exact normal (rad)',
+      worst: angle.value, samples: angle.count, bound: 2e-7, note: 'float32 storage, double arithmetic' });
   });
 
   it('degenerate triangles give the zero vector, never NaN, and extreme magnitudes stay unit', () => {
@@ -115,7 +117,10 @@ describe('vertexNormals', () => {
     // points along (2,1,1) instead of (1,1,1): acos(4/√18) = 19.47°.
     expect(uniformW.value * DEG).toBeCloseTo(Math.acos(4 / Math.sqrt(18)) * DEG, 3);
     expect(areaW.value * DEG).toBeGreaterThan(19); // area weighting splits a face's area unevenly too
-    report({ module: 'normals', fn: 'vertexNormals', inputs: 'cube, all 64 diagonal choices, angle weighting', metric: 'angle to (±1,±1,±1)/√3 (rad)', worst: angleW.value, samples: angleW.count, bound: 1e-7, peer: { name: 'unweighted average (chapter)', worst: uniformW.value, note: `${(uniformW.value * DEG).toFixed(2)}°` }, note: `area weighting: ${(areaW.value * DEG).toFixed(2)}°` });
+    report({ module: 'normals', fn: 'vertexNormals', inputs: 'cube, all 64 diagonal choices, angle weighting', metric: 'angle to (±1,±1,±1)/√3 (rad)',
+      worst: angleW.value, samples: angleW.count, bound: 1e-7,
+      peer: { name: 'unweighted average (chapter)', worst: uniformW.value, note: `${(uniformW.value * DEG).toFixed(2)}°` },
+      note: `area weighting: ${(areaW.value * DEG).toFixed(2)}°` });
   });
 
   it('a corner whose face is split in two gets the same angle-weighted normal as the unsplit corner', () => {
@@ -154,7 +159,9 @@ describe('vertexNormals', () => {
       for (let v = 0; v < m.positions.length / 3; v++) worst.add(angleBetween(at(after, v), at(before, v)), { trial, v });
     }
     worst.expectAtMost(1e-5, 'split invariance (rad)');
-    report({ module: 'normals', fn: 'vertexNormals', inputs: '40 random meshes, 1/3 of triangles split through a vertex', metric: 'angle change at original vertices (rad)', worst: worst.value, samples: worst.count, bound: 1e-5, note: 'the split point is rounded to float32, so it is off the edge by ~1e-7' });
+    report({ module: 'normals', fn: 'vertexNormals', inputs: '40 random meshes, 1/3 of triangles split through a vertex',
+      metric: 'angle change at original vertices (rad)', worst: worst.value, samples: worst.count, bound: 1e-5,
+      note: 'the split point is rounded to float32, so it is off the edge by ~1e-7' });
   });
 
   for (const weighting of ['angle', 'area'] as const) {
@@ -168,7 +175,8 @@ describe('vertexNormals', () => {
         worstAngle(out, vertexNormals64(m.positions, m.indices, weighting), worst, weighting);
       }
       worst.expectAtMost(2e-7, `${weighting}-weighted normal vs oracle (rad)`);
-      report({ module: 'normals', fn: 'vertexNormals', inputs: `40 random 15x10 grid meshes, '${weighting}'`, metric: 'angle to float64 oracle (rad)', worst: worst.value, samples: worst.count, bound: 2e-7 });
+      report({ module: 'normals', fn: 'vertexNormals', inputs: `40 random 15x10 grid meshes, '${weighting}'`, metric: 'angle to float64 oracle (rad)',
+        worst: worst.value, samples: worst.count, bound: 2e-7 });
     });
   }
 
@@ -204,7 +212,8 @@ describe('vertexNormals', () => {
         worstOf[`${weighting}${seg}`] = worst.value;
         const bound = weighting === 'angle' && seg === 64 ? 2e-3 : undefined;
         if (bound !== undefined) worst.expectAtMost(bound, `sphere ${seg}x${rings} (rad)`);
-        report({ module: 'normals', fn: 'vertexNormals', inputs: `UV sphere ${seg}x${rings}, '${weighting}'`, metric: 'angle to analytic normal (rad)', worst: worst.value, samples: worst.count, bound });
+        report({ module: 'normals', fn: 'vertexNormals', inputs: `UV sphere ${seg}x${rings}, '${weighting}'`, metric: 'angle to analytic normal (rad)',
+          worst: worst.value, samples: worst.count, bound });
       }
     }
     // halving the spacing divides the worst error by about 4 with angle weighting, 2 with area
@@ -288,7 +297,8 @@ describe('triangleNormals and area-weighted vertexNormals agree bit for bit', ()
     const positions = new Float32Array(9 * t);
     for (let i = 0; i < positions.length; i++) positions[i] = rng.range(-10, 10);
     for (let i = 0; i < t; i += 10) positions.copyWithin(9 * i + 3, 9 * i, 9 * i + 3); // repeated vertex
-    for (let i = 5; i < t; i += 10) for (let k = 0; k < 3; k++) positions[9 * i + 6 + k] = Math.fround(positions[9 * i + k] + 1e-6 * (positions[9 * i + 3 + k] - positions[9 * i + k]));
+    for (let i = 5; i < t; i += 10) for (let k = 0; k < 3; k++) positions[9 * i + 6 + k] =
+      Math.fround(positions[9 * i + k] + 1e-6 * (positions[9 * i + 3 + k] - positions[9 * i + k]));
     // a permutation of the vertices, so each triangle's corners sit anywhere in the array
     const perm = Array.from({ length: 3 * t }, (_, i) => i);
     for (let i = perm.length - 1; i > 0; i--) { const j = rng.int(i + 1); [perm[i], perm[j]] = [perm[j], perm[i]]; }

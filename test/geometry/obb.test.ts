@@ -195,7 +195,8 @@ describe('obb.intersectsAABB', () => {
     expect(wrong).toBe(0);
     worst.expectAtMost(SAT_MARGIN, 'intersectsAABB disagreement');
     expect(obb.intersectsAABB(new OBB([0, 0, 0], [1, 1, 1]), { min: [1, 1, 1], max: [0, 0, 0] })).toBe(false);
-    report({ module: 'obb', fn: 'intersectsAABB', inputs: '2·10^4 pairs: free, near contact, nearly parallel', metric: 'largest relative |separation| of a disagreeing pair', worst: worst.value, samples: n, bound: SAT_MARGIN });
+    report({ module: 'obb', fn: 'intersectsAABB', inputs: '2·10^4 pairs: free, near contact, nearly parallel',
+      metric: 'largest relative |separation| of a disagreeing pair', worst: worst.value, samples: n, bound: SAT_MARGIN });
   });
 });
 
@@ -335,7 +336,8 @@ describe('obb.containsPoint and obb.closestPoint', () => {
     const before = Float32Array.from(p);
     obb.closestPoint(p, b, p);
     for (let k = 0; k < 3; k++) expect(Math.abs(p[k] - before[k])).toBeLessThan(1e-6);
-    report({ module: 'obb', fn: 'closestPoint', inputs: '2·10^4 random boxes and points', metric: '|p − oracle| / (Σ half extents + |centre|)', worst: worst.value, samples: n, bound: 1e-6 });
+    report({ module: 'obb', fn: 'closestPoint', inputs: '2·10^4 random boxes and points', metric: '|p − oracle| / (Σ half extents + |centre|)',
+      worst: worst.value, samples: n, bound: 1e-6 });
   });
 });
 
@@ -398,7 +400,9 @@ describe('obb.intersectRay', () => {
     expect(hits).toBeGreaterThan(n / 6);
     expect(graze).toBeGreaterThan(tangent / 2);
     worst.expectAtMost(1e-6, 'entry point distance to the oracle / box size');
-    report({ module: 'obb', fn: 'intersectRay', inputs: '2.4·10^4 rays (random, tangent to an edge, from inside, finite tMax)', metric: '|t − t_oracle|·|d| / box size (hits)', worst: worst.value, samples: hits, bound: 1e-6, note: `${graze} rays within 1e-6 of grazing (${tangent} built tangent to an edge), ${grazeHits} of them reported hits` });
+    report({ module: 'obb', fn: 'intersectRay', inputs: '2.4·10^4 rays (random, tangent to an edge, from inside, finite tMax)',
+      metric: '|t − t_oracle|·|d| / box size (hits)', worst: worst.value, samples: hits, bound: 1e-6,
+      note: `${graze} rays within 1e-6 of grazing (${tangent} built tangent to an edge), ${grazeHits} of them reported hits` });
   });
 
   it('is NaN-safe: zero or NaN directions, origins on a face plane, negative tMax, empty box', () => {
@@ -504,7 +508,9 @@ describe('obb.transform and obb.fromAABB', () => {
     worst.shear.expectAtMost(3e-7, 'transform (shear): sample outside / size');
     worst.aabbShear.expectAtMost(3e-7, 'fromAABB (shear): sample outside / size');
     for (const [k, w] of Object.entries(worst)) {
-      report({ module: 'obb', fn: k === 'aabbShear' ? 'fromAABB' : 'transform', inputs: `1000 boxes, ${k === 'similar' ? 'rotation·uniform scale' : k === 'mirror' ? 'with a mirror' : 'shear (half with a mirror)'}`, metric: 'largest excess of a mapped sample point outside the result / box size', worst: w.value, samples: w.count, bound: 3e-7 });
+      report({ module: 'obb', fn: k === 'aabbShear' ? 'fromAABB' : 'transform',
+        inputs: `1000 boxes, ${k === 'similar' ? 'rotation·uniform scale' : k === 'mirror' ? 'with a mirror' : 'shear (half with a mirror)'}`,
+        metric: 'largest excess of a mapped sample point outside the result / box size', worst: w.value, samples: w.count, bound: 3e-7 });
     }
   });
 
@@ -560,7 +566,8 @@ describe('obb.fromPoints (PCA)', () => {
       if (i % 10 === 0) for (let r = 0; r < 3; r++) src.center[r] += 1e4;
       const n = 50 + rng.int(400);
       const pts = new Float32Array(3 * n);
-      for (let k = 0; k < n; k++) pts.set(f32(fromBoxFrame(src, [rng.range(-1, 1) * src.halfExtents[0], rng.range(-1, 1) * src.halfExtents[1], rng.range(-1, 1) * src.halfExtents[2]])), 3 * k);
+      for (let k = 0; k < n; k++) pts.set(f32(fromBoxFrame(src,
+        [rng.range(-1, 1) * src.halfExtents[0], rng.range(-1, 1) * src.halfExtents[1], rng.range(-1, 1) * src.halfExtents[2]])), 3 * k);
       const out = obb.fromPoints(new OBB(), pts);
       expectNoNaN(out.data, 'fromPoints');
       expect(Math.abs(det3(out.rotation) - 1)).toBeLessThan(1e-6);
@@ -579,7 +586,9 @@ describe('obb.fromPoints (PCA)', () => {
     expect(outside).toBe(0);
     worst.expectAtMost(1e-6, 'fromPoints: oracle excess of an input point / size');
     expect(tightWorst).toBeLessThan(1.6);
-    report({ module: 'obb', fn: 'fromPoints', inputs: '300 point clouds (50–450 points in anisotropic boxes, some at 1e4)', metric: 'points outside the box (by containsPoint); box-frame oracle excess / size', worst: worst.value, samples: worst.count, bound: 1e-6, note: `every point inside by containsPoint; worst volume / source volume ${tightWorst.toFixed(3)}` });
+    report({ module: 'obb', fn: 'fromPoints', inputs: '300 point clouds (50–450 points in anisotropic boxes, some at 1e4)',
+      metric: 'points outside the box (by containsPoint); box-frame oracle excess / size', worst: worst.value, samples: worst.count, bound: 1e-6,
+      note: `every point inside by containsPoint; worst volume / source volume ${tightWorst.toFixed(3)}` });
   });
 
   it('handles no points, one point, collinear and coplanar points, and an isotropic cloud', () => {

@@ -112,7 +112,8 @@ describe('ray.at and ray.transform', () => {
     }
     worstOrigin.expectAtMost(0, 'transformed origin vs float64 point transform (ulps)');
     worstPoint.expectAtMost(1e-6, 'at(transform(r), t) vs m·at(r, t), relative');
-    report({ module: 'ray', fn: 'transform', inputs: '10^4 random affine (half mirrored) × random rays', metric: 'relative error of at(transform(r), t) vs m·at(r, t) in double', worst: worstPoint.value, samples: worstPoint.count, bound: 1e-6 });
+    report({ module: 'ray', fn: 'transform', inputs: '10^4 random affine (half mirrored) × random rays',
+      metric: 'relative error of at(transform(r), t) vs m·at(r, t) in double', worst: worstPoint.value, samples: worstPoint.count, bound: 1e-6 });
   });
 
   it('divides the origin by w for projective matrices and may write into its input', () => {
@@ -137,7 +138,8 @@ describe('pinhole ray differentials', () => {
   const cameras: PinholeCamera[] = [];
   const rng = new Rng(41);
   for (let i = 0; i < 20; i++) {
-    cameras.push({ cameraToWorld: i === 0 ? Float32Array.of(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1) : rigid(rng), fovY: rng.range(0.2, 2.5), width: 16 + rng.int(2000), height: 16 + rng.int(1200) });
+    cameras.push({ cameraToWorld: i === 0 ? Float32Array.of(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1) : rigid(rng), fovY: rng.range(0.2, 2.5),
+      width: 16 + rng.int(2000), height: 16 + rng.int(1200) });
   }
 
   it('the primary ray goes through the pixel centre: matches the NDC formula, unit length, from the camera position', () => {
@@ -151,7 +153,8 @@ describe('pinhole ray differentials', () => {
         worst.add(ulpErrorOfMagnitude(rd.direction, pinholeDirection64(cam, px, py)), { cam, px, py });
         const m = cam.cameraToWorld;
         for (let c = 0; c < 3; c++) {
-          if (rd.origin[c] !== m[12 + c] || rd.rxOrigin[c] !== m[12 + c] || rd.ryOrigin[c] !== m[12 + c]) expect.fail(`origin ${c} of ${JSON.stringify({ px, py })}`);
+          if (rd.origin[c] !== m[12 + c] || rd.rxOrigin[c] !== m[12 + c] ||
+            rd.ryOrigin[c] !== m[12 + c]) expect.fail(`origin ${c} of ${JSON.stringify({ px, py })}`);
         }
         unit.add(Math.abs(Math.hypot(rd.direction[0], rd.direction[1], rd.direction[2]) - 1));
         if (rd.tMax !== Infinity) expect.fail('tMax');
@@ -159,7 +162,8 @@ describe('pinhole ray differentials', () => {
     }
     worst.expectAtMost(2, 'pinhole direction vs NDC formula (ulps of magnitude)');
     unit.expectAtMost(2e-7, 'direction length − 1');
-    report({ module: 'ray', fn: 'generateRayDifferential', inputs: '10^4 pixels of 20 random cameras', metric: 'float32 ulps (of magnitude) vs float64 NDC formula', worst: worst.value, samples: worst.count, bound: 2 });
+    report({ module: 'ray', fn: 'generateRayDifferential', inputs: '10^4 pixels of 20 random cameras',
+      metric: 'float32 ulps (of magnitude) vs float64 NDC formula', worst: worst.value, samples: worst.count, bound: 2 });
   });
 
   it('is looking down −Z with +Y up and raster y down in camera space', () => {
@@ -191,7 +195,8 @@ describe('pinhole ray differentials', () => {
       }
     }
     worst.expectAtMost(1, 'rxDirection/ryDirection vs generated neighbour ray (ulps)');
-    report({ module: 'ray', fn: 'generateRayDifferential', inputs: '10^4 sub-pixel samples of 20 random cameras', metric: 'float32 ulps: differential vs ray generated at px+1 / py+1', worst: worst.value, samples: worst.count, bound: 1 });
+    report({ module: 'ray', fn: 'generateRayDifferential', inputs: '10^4 sub-pixel samples of 20 random cameras',
+      metric: 'float32 ulps: differential vs ray generated at px+1 / py+1', worst: worst.value, samples: worst.count, bound: 1 });
   });
 
   it('scaleDifferentials moves the differentials toward the main ray by s (pbrt formula)', () => {
@@ -206,7 +211,8 @@ describe('pinhole ray differentials', () => {
     }
     ray.scaleDifferentials(rd, 0);
     expect(arr(rd.rxDirection)).toEqual(arr(rd.direction));
-    const ortho = { origin: [0, 0, 0], direction: [0, 0, -1], tMax: 1, rxOrigin: [2, 0, 0], rxDirection: [0, 0, -1], ryOrigin: [0, -4, 0], ryDirection: [0, 0, -1] };
+    const ortho = { origin: [0, 0, 0], direction: [0, 0, -1], tMax: 1, rxOrigin: [2, 0, 0], rxDirection: [0, 0, -1],
+      ryOrigin: [0, -4, 0], ryDirection: [0, 0, -1] };
     ray.scaleDifferentials(ortho, 0.5);
     expect(ortho.rxOrigin).toEqual([1, 0, 0]);
     expect(ortho.ryOrigin).toEqual([0, -2, 0]);
@@ -277,7 +283,8 @@ describe("the chapter's origin-offset differentials", () => {
       expect(arr(ry.direction)).toEqual(arr(cam.ryDirection));
       n++;
     }
-    report({ module: 'ray', fn: 'offsetOriginDifferentials', inputs: `${n} pixels of random axis-aligned orthographic cameras`, metric: 'float32 ulps vs orthographic differentials', worst: 0, samples: n, bound: 0 });
+    report({ module: 'ray', fn: 'offsetOriginDifferentials', inputs: `${n} pixels of random axis-aligned orthographic cameras`,
+      metric: 'float32 ulps vs orthographic differentials', worst: 0, samples: n, bound: 0 });
   });
 
   it('matches finite differences of the orthographic camera to float32 rounding, but not a pinhole camera', () => {
@@ -295,7 +302,8 @@ describe("the chapter's origin-offset differentials", () => {
     }
     worst.expectAtMost(2, 'offset origins vs orthographic rays one pixel over (ulps)');
     // a pinhole camera's neighbours share the origin and differ in direction: not this form
-    const pin = ray.generateRayDifferential(ray.createRayDifferential(), { cameraToWorld: Float32Array.of(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1), fovY: 1, width: 64, height: 64 }, 10, 10);
+    const pin = ray.generateRayDifferential(ray.createRayDifferential(),
+      { cameraToWorld: Float32Array.of(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1), fovY: 1, width: 64, height: 64 }, 10, 10);
     ray.offsetOriginDifferentials(rx, ry, pin, 0.01, -0.01);
     expect(arr(rx.origin)).not.toEqual(arr(pin.rxOrigin));
     expect(arr(pin.rxDirection)).not.toEqual(arr(pin.direction));

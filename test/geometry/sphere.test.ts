@@ -46,7 +46,9 @@ describe('sphere.fromPoints tiers', () => {
       worstRitter = Math.max(worstRitter, ritter.radius / best - 1);
       samples++;
     }
-    report({ module: 'sphere', fn: 'fromPointsMinimal', inputs: `${samples} clouds of 3–12 points (cube, on a sphere, flat)`, metric: 'radius / minimal radius − 1', worst: worstMinimal, samples, bound: 1e-5, note: `fromPoints (Ritter) worst excess ${(worstRitter * 100).toFixed(1)} %` });
+    report({ module: 'sphere', fn: 'fromPointsMinimal', inputs: `${samples} clouds of 3–12 points (cube, on a sphere, flat)`,
+      metric: 'radius / minimal radius − 1', worst: worstMinimal, samples, bound: 1e-5,
+      note: `fromPoints (Ritter) worst excess ${(worstRitter * 100).toFixed(1)} %` });
     expect(worstMinimal).toBeLessThan(1e-5);
     expect(worstRitter).toBeGreaterThan(worstMinimal);
   });
@@ -99,7 +101,10 @@ describe('sphere.intersectRay (Haines et al., RTG ch. 7)', () => {
       if (hit === null) threeMisses++;
       else worstThree = Math.max(worstThree, Math.abs(tp.length() - want) / want);
     }
-    report({ module: 'sphere', fn: 'intersectRay', inputs: `${n} rays hitting spheres of radius 1e-3…1e3 at distance 1…1e6`, metric: 'relative error of t (exact oracle)', worst, samples: n, bound: 1e-12, peer: { name: 'three Ray.intersectSphere', worst: worstThree, note: `${threeMisses} hits reported as misses` }, note: `${misses} hits reported as misses` });
+    report({ module: 'sphere', fn: 'intersectRay', inputs: `${n} rays hitting spheres of radius 1e-3…1e3 at distance 1…1e6`,
+      metric: 'relative error of t (exact oracle)', worst, samples: n, bound: 1e-12,
+      peer: { name: 'three Ray.intersectSphere', worst: worstThree, note: `${threeMisses} hits reported as misses` },
+      note: `${misses} hits reported as misses` });
     console.log({ worst, worstThree, misses, threeMisses, n });
     expect(misses).toBe(0);
     expect(worst).toBeLessThan(1e-12);

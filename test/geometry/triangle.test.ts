@@ -6,7 +6,8 @@ import { Ray } from '../../src/geometry/ray.js';
 import { Rng } from '../../oracle/rng.js';
 import { Worst, expectNoNaN } from '../oracle/assert.js';
 import { exact, cross3, sub, mul, add, div, sign, cmp, toNumber, type Rational } from '../../oracle/exact.js';
-import { aimedRays, distanceToTriangle64, exactDistanceToTriangle, exactLineTriangle, exactRayTriangle, triangleCases, triangleOf, TRIANGLE_REGIMES, watertightMeshes } from '../../oracle/triangle.js';
+import { aimedRays, distanceToTriangle64, exactDistanceToTriangle, exactLineTriangle, exactRayTriangle, triangleCases, triangleOf, TRIANGLE_REGIMES,
+  watertightMeshes } from '../../oracle/triangle.js';
 import { report } from '../../oracle/report.js';
 
 const ray = (o: number[], d: number[], tMax = Infinity) => ({ origin: o, direction: d, tMax });
@@ -97,7 +98,8 @@ describe('triangle.intersectRay', () => {
     }
   });
 
-  it('a crossing is a hit iff the exact t lies in [0, tMax] (origins on, near, behind the triangle; scaled directions; tMax at 0, at t, negative)', { timeout: 60_000 }, () => {
+  it('a crossing is a hit iff the exact t lies in [0, tMax] (origins on, near, behind the triangle; scaled directions; tMax at 0, at t, negative)',
+    { timeout: 60_000 }, () => {
     const rng = new Rng(17);
     let n = 0, hits = 0, zeros = 0, misses = 0;
     const w = new Float64Array(3);
@@ -173,7 +175,8 @@ describe('triangle.intersectRay', () => {
     const rng = new Rng(31);
     const w1 = new Float64Array(3), w2 = new Float64Array(3);
     let n = 0, hits = 0, zeroT = 0;
-    const check = (r: { origin: ArrayLike<number>; direction: ArrayLike<number>; tMax: number }, A: ArrayLike<number>, B: ArrayLike<number>, C: ArrayLike<number>) => {
+    const check = (r: { origin: ArrayLike<number>; direction: ArrayLike<number>; tMax: number }, A: ArrayLike<number>,
+      B: ArrayLike<number>, C: ArrayLike<number>) => {
       for (const cull of [false, true]) {
         w1.fill(NaN); w2.fill(NaN);
         const t = cull ? tri.intersectRayFrontFace(r, A, B, C, w1) : tri.intersectRay(r, A, B, C, w1);
@@ -252,8 +255,10 @@ describe('triangle.intersectRay', () => {
       }
       et.expectAtMost(1e-9, `t relative error, ${regime}`);
       eb.expectAtMost(1e-8, `barycentric error, ${regime}`);
-      report({ module: 'triangle', fn: 'intersectRay', inputs: `2000 float32 rays, ${regime}`, metric: 't relative error vs exact', worst: et.value, samples: et.count, bound: 1e-9 });
-      report({ module: 'triangle', fn: 'intersectRay', inputs: `2000 float32 rays, ${regime}`, metric: 'barycentric absolute error vs exact', worst: eb.value, samples: eb.count, bound: 1e-8 });
+      report({ module: 'triangle', fn: 'intersectRay', inputs: `2000 float32 rays, ${regime}`, metric: 't relative error vs exact', worst: et.value,
+        samples: et.count, bound: 1e-9 });
+      report({ module: 'triangle', fn: 'intersectRay', inputs: `2000 float32 rays, ${regime}`, metric: 'barycentric absolute error vs exact', worst: eb.value,
+        samples: eb.count, bound: 1e-8 });
     }
   });
 
@@ -313,8 +318,10 @@ describe('triangle.intersectRayMollerTrumbore (fast tier)', () => {
       const bound = regime.startsWith('sliver') ? 1e-7 : 1e-9;
       et.expectAtMost(bound, `t relative error, ${regime}`);
       eb.expectAtMost(bound, `barycentric error, ${regime}`);
-      report({ module: 'triangle', fn: 'intersectRayMollerTrumbore', inputs: `2000 float32 rays, ${regime}`, metric: 't relative error vs exact', worst: et.value, samples: et.count, bound });
-      report({ module: 'triangle', fn: 'intersectRayMollerTrumbore', inputs: `2000 float32 rays, ${regime}`, metric: 'barycentric absolute error vs exact', worst: eb.value, samples: eb.count, bound });
+      report({ module: 'triangle', fn: 'intersectRayMollerTrumbore', inputs: `2000 float32 rays, ${regime}`, metric: 't relative error vs exact',
+        worst: et.value, samples: et.count, bound });
+      report({ module: 'triangle', fn: 'intersectRayMollerTrumbore', inputs: `2000 float32 rays, ${regime}`, metric: 'barycentric absolute error vs exact',
+        worst: eb.value, samples: eb.count, bound });
     }
   });
 });
@@ -324,7 +331,8 @@ function exactBary(p: ArrayLike<number>, a: ArrayLike<number>, b: ArrayLike<numb
   const X = (v: ArrayLike<number>) => [exact(v[0]), exact(v[1]), exact(v[2])];
   const P = X(p), A = X(a), B = X(b), C = X(c);
   const d = (u: Rational[], v: Rational[]) => [sub(u[0], v[0]), sub(u[1], v[1]), sub(u[2], v[2])];
-  const cr = (u: Rational[], v: Rational[]) => [sub(mul(u[1], v[2]), mul(u[2], v[1])), sub(mul(u[2], v[0]), mul(u[0], v[2])), sub(mul(u[0], v[1]), mul(u[1], v[0]))];
+  const cr = (u: Rational[], v: Rational[]) => [sub(mul(u[1], v[2]), mul(u[2], v[1])), sub(mul(u[2], v[0]), mul(u[0], v[2])),
+    sub(mul(u[0], v[1]), mul(u[1], v[0]))];
   const dt = (u: Rational[], v: Rational[]) => add(add(mul(u[0], v[0]), mul(u[1], v[1])), mul(u[2], v[2]));
   const n = cr(d(B, A), d(C, A)), nn = dt(n, n);
   const w = [dt(cr(d(B, P), d(C, P)), n), dt(cr(d(C, P), d(A, P)), n), dt(cr(d(A, P), d(B, P)), n)];
@@ -348,7 +356,8 @@ describe('triangle.barycentric', () => {
       }
       const bound = regime === 'sliver (height 1e-4 of length)' ? 1e-11 : 1e-14;
       worst.expectAtMost(bound, `barycentric error per weight, ${regime}`);
-      report({ module: 'triangle', fn: 'barycentric', inputs: `1500 float32 points (weights to 1e-6), ${regime}`, metric: 'absolute error per weight vs exact', worst: worst.value, samples: worst.count, bound });
+      report({ module: 'triangle', fn: 'barycentric', inputs: `1500 float32 points (weights to 1e-6), ${regime}`, metric: 'absolute error per weight vs exact',
+        worst: worst.value, samples: worst.count, bound });
     }
   });
 
@@ -381,11 +390,13 @@ describe('triangle.closestPoint and area', () => {
         worst.add(Math.abs(got - want) / want, { p, c0 });
       }
       worst.expectAtMost(1e-12, `closestPoint distance, ${regime}`);
-      report({ module: 'triangle', fn: 'closestPoint', inputs: `3000 float32 points, ${regime}`, metric: 'relative distance error vs float64', worst: worst.value, samples: worst.count, bound: 1e-12 });
+      report({ module: 'triangle', fn: 'closestPoint', inputs: `3000 float32 points, ${regime}`, metric: 'relative distance error vs float64',
+        worst: worst.value, samples: worst.count, bound: 1e-12 });
     }
   });
 
-  it('closestPoint is the nearest point on slivers: within 1e-9 of the length of the exact distance (heights 1e-3 to 1e-7 of the length, large coordinates)', () => {
+  it('closestPoint is the nearest point on slivers: within 1e-9 of the length of the exact distance (heights 1e-3 to 1e-7 of the ' +
+    'length, large coordinates)', () => {
     // the issue's repro: p inside the sliver (weights 0.25, 0.34, 0.41) was answered 293 away
     const q = new Float64Array(3);
     tri.closestPoint(q, [-2048, 0, 0.24995], [-8192, 0, 1], [0, 0, 0], [-1, 0, 0]);
@@ -406,7 +417,8 @@ describe('triangle.closestPoint and area', () => {
       worst.add(Math.abs(got - want) / L, { p, a, b, c });
     }
     worst.expectAtMost(1e-9, 'closestPoint distance on slivers, relative to the triangle size');
-    report({ module: 'triangle', fn: 'closestPoint', inputs: '1500 float32 slivers (height 1e-3 to 1e-7 of the length), points in, near and around', metric: 'distance error vs exact, relative to the length', worst: worst.value, samples: worst.count, bound: 1e-9 });
+    report({ module: 'triangle', fn: 'closestPoint', inputs: '1500 float32 slivers (height 1e-3 to 1e-7 of the length), points in, near and around',
+      metric: 'distance error vs exact, relative to the length', worst: worst.value, samples: worst.count, bound: 1e-9 });
   });
 
   it("closestPoint decides its region by barycentric's weights: the plane projection where all are ≥ 0, an edge point elsewhere", () => {

@@ -8,7 +8,8 @@ import { report } from '../../oracle/report.js';
 const N = 20000;
 
 /** Counts inputs where the two float32 matrices differ in any element (bit for bit, −0 ≠ +0 aside). */
-function differences(n: number, seed: number, gen: (r: Rng) => unknown[], ours: (out: Float32Array, ...a: any[]) => unknown, theirs: (out: Float32Array, ...a: any[]) => unknown): number {
+function differences(n: number, seed: number, gen: (r: Rng) => unknown[], ours: (out: Float32Array, ...a: any[]) => unknown,
+  theirs: (out: Float32Array, ...a: any[]) => unknown): number {
   const rng = new Rng(seed);
   const a = new Float32Array(16), b = new Float32Array(16);
   let bad = 0;
@@ -34,22 +35,27 @@ const frustumArgs = (r: Rng) => {
 
 describe('camera matrices are the peers\' matrices, element for element', () => {
   it('perspectiveReverseZ equals wgpu-matrix 3.4.2 perspectiveReverseZ (finite far and the infinite default)', () => {
-    const finite = differences(N, 1101, perspectiveArgs(false), mat4.perspectiveReverseZ, (o, fovy, aspect, n, f) => wMat4.perspectiveReverseZ(fovy, aspect, n, f, o));
-    const infinite = differences(N, 1102, perspectiveArgs(true), (o, fovy, aspect, n) => mat4.perspectiveReverseZ(o, fovy, aspect, n), (o, fovy, aspect, n) => wMat4.perspectiveReverseZ(fovy, aspect, n, undefined, o));
+    const finite = differences(N, 1101, perspectiveArgs(false), mat4.perspectiveReverseZ,
+      (o, fovy, aspect, n, f) => wMat4.perspectiveReverseZ(fovy, aspect, n, f, o));
+    const infinite = differences(N, 1102, perspectiveArgs(true), (o, fovy, aspect, n) => mat4.perspectiveReverseZ(o, fovy, aspect, n),
+      (o, fovy, aspect, n) => wMat4.perspectiveReverseZ(fovy, aspect, n, undefined, o));
     expect(finite).toBe(0);
     expect(infinite).toBe(0);
-    report({ module: 'mat4', fn: 'perspectiveReverseZ', inputs: `${2 * N} random (finite and infinite far)`, metric: 'inputs where any element differs from wgpu-matrix 3.4.2', worst: finite + infinite, samples: 2 * N, bound: 0 });
+    report({ module: 'mat4', fn: 'perspectiveReverseZ', inputs: `${2 * N} random (finite and infinite far)`,
+      metric: 'inputs where any element differs from wgpu-matrix 3.4.2', worst: finite + infinite, samples: 2 * N, bound: 0 });
   });
 
   it('perspectiveReverseZ with far = null is the infinite projection', () => {
     expect(mat4.perspectiveReverseZ(new Float32Array(16), 1, 1.5, 0.1, null)).toEqual(mat4.perspectiveReverseZ(new Float32Array(16), 1, 1.5, 0.1));
-    expect(mat4.perspectiveReverseZ(new Float32Array(16), 1, 1.5, 0.1, Infinity)).toEqual(wMat4.perspectiveReverseZ(1, 1.5, 0.1, Infinity, new Float32Array(16)));
+    expect(mat4.perspectiveReverseZ(new Float32Array(16), 1, 1.5, 0.1, Infinity)).toEqual(wMat4.perspectiveReverseZ(1, 1.5, 0.1,
+      Infinity, new Float32Array(16)));
   });
 
   it('frustum equals gl-matrix 3.4.4 frustum', () => {
     const bad = differences(N, 1103, frustumArgs, mat4.frustum, glMat4.frustum);
     expect(bad).toBe(0);
-    report({ module: 'mat4', fn: 'frustum', inputs: `${N} random off-axis`, metric: 'inputs where any element differs from gl-matrix 3.4.4', worst: bad, samples: N, bound: 0 });
+    report({ module: 'mat4', fn: 'frustum', inputs: `${N} random off-axis`, metric: 'inputs where any element differs from gl-matrix 3.4.4',
+      worst: bad, samples: N, bound: 0 });
   });
 
   it('wgpu-matrix frustum is the 0..1 depth convention, and frustumZO equals it', () => {
@@ -59,7 +65,8 @@ describe('camera matrices are the peers\' matrices, element for element', () => 
     expect(depthAt(40)).toBeCloseTo(1, 6);
     const bad = differences(N, 1104, frustumArgs, mat4.frustumZO, (o, l, r, b, t, n, f) => wMat4.frustum(l, r, b, t, n, f, o));
     expect(bad).toBe(0);
-    report({ module: 'mat4', fn: 'frustumZO', inputs: `${N} random off-axis`, metric: 'inputs where any element differs from wgpu-matrix 3.4.2 frustum', worst: bad, samples: N, bound: 0 });
+    report({ module: 'mat4', fn: 'frustumZO', inputs: `${N} random off-axis`, metric: 'inputs where any element differs from wgpu-matrix 3.4.2 frustum',
+      worst: bad, samples: N, bound: 0 });
   });
 
   it('frustum with symmetric bounds is perspective (and frustumZO is perspectiveZO) to 1e-12 in double', () => {
@@ -76,7 +83,8 @@ describe('camera matrices are the peers\' matrices, element for element', () => 
     }
   });
 
-  it('frustum and frustumZO default far as perspective does: omitted, null and Infinity are the infinite limit (gl-matrix 3.4.4 frustum at far = 1e300 to 1e-15)', () => {
+  it('frustum and frustumZO default far as perspective does: omitted, null and Infinity are the infinite limit (gl-matrix 3.4.4 frustum at ' +
+    'far = 1e300 to 1e-15)', () => {
     const rng = new Rng(1107);
     for (let i = 0; i < 2000; i++) {
       const [l, r, b, t, n] = frustumArgs(rng) as number[];
@@ -107,7 +115,8 @@ describe('camera matrices are the peers\' matrices, element for element', () => 
       }
     }, mat4.targetTo, glMat4.targetTo);
     expect(bad).toBe(0);
-    report({ module: 'mat4', fn: 'targetTo', inputs: `${N} random, angle(up, view) > 0.01`, metric: 'inputs where any element differs from gl-matrix 3.4.4', worst: bad, samples: N, bound: 0 });
+    report({ module: 'mat4', fn: 'targetTo', inputs: `${N} random, angle(up, view) > 0.01`, metric: 'inputs where any element differs from gl-matrix 3.4.4',
+      worst: bad, samples: N, bound: 0 });
   });
 
   it('targetTo with up parallel to the view: gl-matrix has a zero column, ours is orthonormal', () => {

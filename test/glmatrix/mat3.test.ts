@@ -72,7 +72,8 @@ describe('mat3 agrees with gl-matrix 3.4.4', () => {
       for (let k = 0; k < 9; k++) if (o[k] !== t[k]) differ++;
     }
     expect(differ).toBe(0);
-    report({ module: 'mat3', fn: 'multiply', inputs: '10^4 random + structured', metric: 'bit-identical to gl-matrix 3.4.4', worst: 0, samples: N + s.length, bound: 0 });
+    report({ module: 'mat3', fn: 'multiply', inputs: '10^4 random + structured', metric: 'bit-identical to gl-matrix 3.4.4', worst: 0,
+      samples: N + s.length, bound: 0 });
   });
 
   it('invert agrees within 1 ulp of magnitude wherever both invert; determinant to 1e-15', () => {
@@ -91,7 +92,8 @@ describe('mat3 agrees with gl-matrix 3.4.4', () => {
       worst.add(ulpErrorOfMagnitude(o, t), a);
     }
     worst.expectAtMost(1, 'mat3.invert vs gl-matrix');
-    report({ module: 'mat3', fn: 'invert', inputs: '10^4 random + structured', metric: 'float32 ulps of magnitude vs gl-matrix 3.4.4', worst: worst.value, samples: worst.count, bound: 1 });
+    report({ module: 'mat3', fn: 'invert', inputs: '10^4 random + structured', metric: 'float32 ulps of magnitude vs gl-matrix 3.4.4', worst: worst.value,
+      samples: worst.count, bound: 1 });
   });
 
   it('fromQuat agrees within 2 ulps (10^4 unit quaternions)', () => {
@@ -107,7 +109,8 @@ describe('mat3 agrees with gl-matrix 3.4.4', () => {
       worst.add(ulpErrorOfMagnitude(o, t), q);
     }
     worst.expectAtMost(2, 'mat3.fromQuat vs gl-matrix');
-    report({ module: 'mat3', fn: 'fromQuat', inputs: '10^4 random float32 unit quaternions (gl-matrix given q/|q| in double)', metric: 'float32 ulps of magnitude vs gl-matrix 3.4.4', worst: worst.value, samples: worst.count, bound: 2 });
+    report({ module: 'mat3', fn: 'fromQuat', inputs: '10^4 random float32 unit quaternions (gl-matrix given q/|q| in double)',
+      metric: 'float32 ulps of magnitude vs gl-matrix 3.4.4', worst: worst.value, samples: worst.count, bound: 2 });
   });
 
   it('mat4.normalMatrix agrees with normalFromMat4 within 1 ulp where it inverts', () => {
@@ -122,7 +125,8 @@ describe('mat3 agrees with gl-matrix 3.4.4', () => {
       worst.add(ulpErrorOfMagnitude(o, t), m);
     }
     worst.expectAtMost(1, 'normalMatrix vs normalFromMat4');
-    report({ module: 'mat4', fn: 'normalMatrix', inputs: '10^4 random affine 4×4', metric: 'float32 ulps of magnitude vs gl-matrix normalFromMat4', worst: worst.value, samples: worst.count, bound: 1 });
+    report({ module: 'mat4', fn: 'normalMatrix', inputs: '10^4 random affine 4×4', metric: 'float32 ulps of magnitude vs gl-matrix normalFromMat4',
+      worst: worst.value, samples: worst.count, bound: 1 });
     const singular = mat4.fromScaling(new Float32Array(16), [0, 1, 1]);
     expect(glMat3.normalFromMat4(new Float32Array(9), singular)).toBeNull();
     const n = mat4.normalMatrix(new Float32Array(9), singular);
@@ -150,7 +154,8 @@ describe('mat3 agrees with gl-matrix 3.4.4 on structured inputs and on every cop
   });
 
   it('fromQuat agrees within 2 ulps on identity, −identity, axis quarter and half turns, tiny components', () => {
-    const qs: Float32Array[] = [Float32Array.of(0, 0, 0, 1), Float32Array.of(0, 0, 0, -1), Float32Array.of(0.5, 0.5, 0.5, 0.5), Float32Array.of(1e-30, -1e-30, 1e-30, 1), Float32Array.of(1e-30, 1, 0, 1e-30)];
+    const qs: Float32Array[] = [Float32Array.of(0, 0, 0, 1), Float32Array.of(0, 0, 0, -1), Float32Array.of(0.5, 0.5, 0.5, 0.5),
+      Float32Array.of(1e-30, -1e-30, 1e-30, 1), Float32Array.of(1e-30, 1, 0, 1e-30)];
     for (let k = 0; k < 3; k++) {
       for (const rad of [Math.PI / 2, Math.PI, -Math.PI / 2, 1e-7, 1e-30]) {
         const q = Float32Array.of(0, 0, 0, Math.cos(rad / 2));
@@ -168,14 +173,17 @@ describe('mat3 agrees with gl-matrix 3.4.4 on structured inputs and on every cop
       worst.add(ulpErrorOfMagnitude(o, t), q);
     }
     worst.expectAtMost(2, 'mat3.fromQuat vs gl-matrix (structured)');
-    report({ module: 'mat3', fn: 'fromQuat', inputs: `${qs.length} structured quaternions`, metric: 'float32 ulps of magnitude vs gl-matrix 3.4.4', worst: worst.value, samples: worst.count, bound: 2 });
+    report({ module: 'mat3', fn: 'fromQuat', inputs: `${qs.length} structured quaternions`, metric: 'float32 ulps of magnitude vs gl-matrix 3.4.4',
+      worst: worst.value, samples: worst.count, bound: 2 });
   });
 
   it('mat4.normalMatrix agrees with normalFromMat4 within 1 ulp on structured matrices', () => {
     const ms: Float32Array[] = [mat4.create()];
-    for (const t of [0.5, Math.PI / 2, Math.PI, -2]) ms.push(mat4.fromRotationX(new Float32Array(16), t), mat4.fromRotationY(new Float32Array(16), t), mat4.fromRotationZ(new Float32Array(16), t));
+    for (const t of [0.5, Math.PI / 2, Math.PI, -2]) ms.push(mat4.fromRotationX(new Float32Array(16), t), mat4.fromRotationY(new Float32Array(16), t),
+      mat4.fromRotationZ(new Float32Array(16), t));
     for (const s of [1e-30, 1e30, 1e-10, 1e10]) {
-      ms.push(mat4.fromScaling(new Float32Array(16), [s, s, s]), mat4.fromScaling(new Float32Array(16), [s, 1, 1 / s]), mat4.fromScaling(new Float32Array(16), [-s, 1, 1]), mat4.fromTranslation(new Float32Array(16), [s, -s, 1]));
+      ms.push(mat4.fromScaling(new Float32Array(16), [s, s, s]), mat4.fromScaling(new Float32Array(16), [s, 1, 1 / s]),
+        mat4.fromScaling(new Float32Array(16), [-s, 1, 1]), mat4.fromTranslation(new Float32Array(16), [s, -s, 1]));
     }
     const worst = new Worst();
     const o = new Float32Array(9), t = new Float32Array(9);
@@ -207,6 +215,7 @@ describe('mat3.toMat3x3f against wgpu-matrix 3.4.2 (its mat3 is the 12-float pad
       expect(ulpErrorOfMagnitude(prod, mat3.multiply(new Float32Array(9), m, b))).toBeLessThanOrEqual(4);
     }
     expect(bad, 'matrices whose 12 floats differ from wgpu-matrix').toBe(0);
-    report({ module: 'mat3', fn: 'toMat3x3f', inputs: `${N} random 3×3`, metric: 'inputs where any of the 12 floats differs from wgpu-matrix 3.4.2 mat3.create', worst: bad, samples: N, bound: 0 });
+    report({ module: 'mat3', fn: 'toMat3x3f', inputs: `${N} random 3×3`, metric: 'inputs where any of the 12 floats differs from wgpu-matrix 3.4.2 mat3.create',
+      worst: bad, samples: N, bound: 0 });
   });
 });

@@ -33,7 +33,8 @@ function structured(): Float32Array[] {
 }
 
 /** Runs `n` random + structured inputs through both, worst error in ulps of the result's magnitude. */
-function agree(fn: string, gen: (rng: Rng, i: number) => unknown[], ours: (out: Float32Array, ...args: any[]) => unknown, theirs: (out: Float32Array, ...args: any[]) => unknown, bound: number, seed: number, inputs = '10^4 random + structured'): Worst {
+function agree(fn: string, gen: (rng: Rng, i: number) => unknown[], ours: (out: Float32Array, ...args: any[]) => unknown,
+  theirs: (out: Float32Array, ...args: any[]) => unknown, bound: number, seed: number, inputs = '10^4 random + structured'): Worst {
   const rng = new Rng(seed);
   const worst = new Worst();
   const o = new Float32Array(16), t = new Float32Array(16);
@@ -94,7 +95,8 @@ describe('mat4 agrees with gl-matrix 3.4.4', () => {
       for (let k = 0; k < 16; k++) if (!Object.is(o[k], t[k])) differ++;
     }
     expect(differ).toBe(0);
-    report({ module: 'mat4', fn: 'multiply', inputs: '10^4 random + structured', metric: 'bit-identical to gl-matrix 3.4.4', worst: 0, samples: N + s.length, bound: 0 });
+    report({ module: 'mat4', fn: 'multiply', inputs: '10^4 random + structured', metric: 'bit-identical to gl-matrix 3.4.4', worst: 0,
+      samples: N + s.length, bound: 0 });
   });
 
   it('invert agrees within 1 ulp of magnitude wherever both invert', () => {
@@ -115,7 +117,8 @@ describe('mat4 agrees with gl-matrix 3.4.4', () => {
     }
     worst.expectAtMost(1, 'invert vs gl-matrix');
     expect(oursNull).toBeLessThan(20);
-    report({ module: 'mat4', fn: 'invert', inputs: '10^4 random + structured (1e±30 scales)', metric: 'float32 ulps of magnitude vs gl-matrix 3.4.4', worst: worst.value, samples: worst.count, bound: 1 });
+    report({ module: 'mat4', fn: 'invert', inputs: '10^4 random + structured (1e±30 scales)', metric: 'float32 ulps of magnitude vs gl-matrix 3.4.4',
+      worst: worst.value, samples: worst.count, bound: 1 });
   });
 
   it('determinant agrees to 1e-15 relative to the product of column norms', () => {
@@ -145,7 +148,8 @@ describe('mat4 agrees with gl-matrix 3.4.4', () => {
     agree('fromRotationZ', (r) => [r.range(-7, 7)], mat4.fromRotationZ, glMat4.fromZRotation, 0, 25);
     agree('fromAxisAngle', (r) => [r.unitVec3(), r.range(-7, 7)], mat4.fromAxisAngle, (o, axis, t) => glMat4.fromRotation(o, t, axis), 2, 26);
     agree('fromQuat', (r) => [r.quat()], mat4.fromQuat, glMat4.fromQuat, 2, 27);
-    agree('fromRotationTranslationScale', (r) => [r.quat(), r.vec3(-10, 10), r.vec3(-5, 5)], mat4.fromRotationTranslationScale, glMat4.fromRotationTranslationScale, 2, 28);
+    agree('fromRotationTranslationScale', (r) => [r.quat(), r.vec3(-10, 10), r.vec3(-5, 5)], mat4.fromRotationTranslationScale,
+      glMat4.fromRotationTranslationScale, 2, 28);
   });
 
   it('fromEuler (radians) agrees with gl-matrix quat.fromEuler (degrees) → fromQuat in all six orders', () => {
@@ -195,7 +199,8 @@ describe('mat4 agrees with gl-matrix 3.4.4', () => {
   it('decompose and getRotation agree (as rotations) under uniform positive scale', () => {
     const rng = new Rng(71);
     const worst = new Worst();
-    const q1 = new Float32Array(4), q2 = new Float32Array(4), t1 = new Float32Array(3), t2 = new Float32Array(3), s1 = new Float32Array(3), s2 = new Float32Array(3);
+    const q1 = new Float32Array(4), q2 = new Float32Array(4), t1 = new Float32Array(3), t2 = new Float32Array(3),
+      s1 = new Float32Array(3), s2 = new Float32Array(3);
     for (let i = 0; i < N; i++) {
       const s = Math.abs(rng.logMagnitude(-3, 3));
       const m = mat4.fromRotationTranslationScale(new Float32Array(16), rng.quat(), rng.vec3(-10, 10), [s, s, s]);
@@ -207,7 +212,8 @@ describe('mat4 agrees with gl-matrix 3.4.4', () => {
       expect(O.quatAngle(mat4.getRotation(q1, m), glMat4.getRotation(q2, m))).toBeLessThan(1e-6);
     }
     worst.expectAtMost(1e-6, 'decompose rotation vs gl-matrix (uniform scale)');
-    report({ module: 'mat4', fn: 'decompose', inputs: '10^4 T·R·S with uniform scale 1e-3..1e3', metric: 'rotation angle (rad) between our and gl-matrix quaternions', worst: worst.value, samples: worst.count, bound: 1e-6 });
+    report({ module: 'mat4', fn: 'decompose', inputs: '10^4 T·R·S with uniform scale 1e-3..1e3',
+      metric: 'rotation angle (rad) between our and gl-matrix quaternions', worst: worst.value, samples: worst.count, bound: 1e-6 });
   });
 });
 
@@ -236,7 +242,9 @@ describe('where gl-matrix 3.4.4 is wrong, mat4 follows the oracle', () => {
     }
     ours.expectAtMost(1e-6, 'getRotation under non-uniform scale');
     expect(theirs.value).toBeGreaterThan(0.1);
-    report({ module: 'mat4', fn: 'getRotation', inputs: '10^4 R·S, non-uniform scale 0.1..10', metric: 'rotation angle error (rad) vs the true rotation', worst: ours.value, samples: ours.count, bound: 1e-6, peer: { name: 'gl-matrix 3.4.4', worst: theirs.value, note: 'normalized quaternion; divides by the wrong axis scale' } });
+    report({ module: 'mat4', fn: 'getRotation', inputs: '10^4 R·S, non-uniform scale 0.1..10', metric: 'rotation angle error (rad) vs the true rotation',
+      worst: ours.value, samples: ours.count, bound: 1e-6,
+      peer: { name: 'gl-matrix 3.4.4', worst: theirs.value, note: 'normalized quaternion; divides by the wrong axis scale' } });
   });
 
   it('lookAt with up parallel to the view: gl-matrix has a zero row, ours is orthonormal', () => {
@@ -280,7 +288,8 @@ describe('where gl-matrix 3.4.4 is wrong, mat4 follows the oracle', () => {
 
 /** Quaternions that break naive code: identity, its negation, axis quarter and half turns, tiny components. */
 function structuredQuats(): Float32Array[] {
-  const out: Float32Array[] = [Float32Array.of(0, 0, 0, 1), Float32Array.of(0, 0, 0, -1), Float32Array.of(0.5, 0.5, 0.5, 0.5), Float32Array.of(-0.5, 0.5, -0.5, 0.5)];
+  const out: Float32Array[] = [Float32Array.of(0, 0, 0, 1), Float32Array.of(0, 0, 0, -1), Float32Array.of(0.5, 0.5, 0.5, 0.5),
+    Float32Array.of(-0.5, 0.5, -0.5, 0.5)];
   for (let k = 0; k < 3; k++) {
     for (const rad of [Math.PI / 2, Math.PI, -Math.PI / 2, 1e-7, 1e-30]) {
       const q = Float32Array.of(0, 0, 0, Math.cos(rad / 2));
@@ -293,11 +302,13 @@ function structuredQuats(): Float32Array[] {
 }
 
 /** The six signed axes, the diagonal and a unit vector with a 1e-30 component. */
-const UNIT_AXES: Float32Array[] = [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1], [Math.SQRT1_2, Math.SQRT1_2, 0], [1, 1e-30, 0]].map((v) => Float32Array.from(v));
+const UNIT_AXES: Float32Array[] = [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1], [Math.SQRT1_2, Math.SQRT1_2, 0],
+  [1, 1e-30, 0]].map((v) => Float32Array.from(v));
 const ANGLES = [0, -0, 1e-30, -1e-30, 1e-7, Math.PI / 2, -Math.PI / 2, Math.PI, -Math.PI, 2 * Math.PI, 100];
 
 /** Counts inputs on which ours exceeds `bound` ulps of gl-matrix’s magnitude (NaN counts as a failure). */
-function agreeOn(fn: string, inputs: unknown[][], ours: (out: Float32Array, ...args: any[]) => unknown, theirs: (out: Float32Array, ...args: any[]) => unknown, bound: number): Worst {
+function agreeOn(fn: string, inputs: unknown[][], ours: (out: Float32Array, ...args: any[]) => unknown,
+  theirs: (out: Float32Array, ...args: any[]) => unknown, bound: number): Worst {
   const worst = new Worst();
   const o = new Float32Array(16), t = new Float32Array(16);
   for (const args of inputs) {
@@ -307,7 +318,8 @@ function agreeOn(fn: string, inputs: unknown[][], ours: (out: Float32Array, ...a
     worst.add(ulpErrorOfMagnitude(o, t), args);
   }
   worst.expectAtMost(bound, `${fn} vs gl-matrix on structured inputs`);
-  report({ module: 'mat4', fn, inputs: `${inputs.length} structured (axes, zeros, 1e-30, 1e30, 3e38, half turns)`, metric: 'float32 ulps of the result magnitude vs gl-matrix 3.4.4', worst: worst.value, samples: worst.count, bound });
+  report({ module: 'mat4', fn, inputs: `${inputs.length} structured (axes, zeros, 1e-30, 1e30, 3e38, half turns)`,
+    metric: 'float32 ulps of the result magnitude vs gl-matrix 3.4.4', worst: worst.value, samples: worst.count, bound });
   return worst;
 }
 
@@ -326,7 +338,8 @@ describe('mat4 agrees with gl-matrix 3.4.4 on structured inputs (axes, zeros, 1e
 
   it('fromAxisAngle, rotate and fromRotationX/Y/Z on the signed axes at structured angles', () => {
     agreeOn('fromAxisAngle', UNIT_AXES.flatMap((a) => ANGLES.map((t) => [a, t])), mat4.fromAxisAngle, (o, axis, t) => glMat4.fromRotation(o, t, axis), 2);
-    agreeOn('rotate', mats.flatMap((m) => UNIT_AXES.flatMap((a) => ANGLES.map((t) => [m, a, t]))), mat4.rotate, (o, m, axis, t) => glMat4.rotate(o, m, t, axis), 2);
+    agreeOn('rotate', mats.flatMap((m) => UNIT_AXES.flatMap((a) => ANGLES.map((t) => [m, a, t]))), mat4.rotate,
+      (o, m, axis, t) => glMat4.rotate(o, m, t, axis), 2);
     agreeOn('fromRotationX', ANGLES.map((t) => [t]), mat4.fromRotationX, glMat4.fromXRotation, 0);
     agreeOn('fromRotationY', ANGLES.map((t) => [t]), mat4.fromRotationY, glMat4.fromYRotation, 0);
     agreeOn('fromRotationZ', ANGLES.map((t) => [t]), mat4.fromRotationZ, glMat4.fromZRotation, 0);
@@ -341,7 +354,8 @@ describe('mat4 agrees with gl-matrix 3.4.4 on structured inputs (axes, zeros, 1e
 
   it('fromQuat and fromRotationTranslationScale on structured quaternions', () => {
     agreeOn('fromQuat', quats.map((q) => [q]), mat4.fromQuat, glMat4.fromQuat, 2);
-    agreeOn('fromRotationTranslationScale', quats.flatMap((q) => vecs.map((v, i) => [q, v, vecs[(i * 7) % vecs.length]])), mat4.fromRotationTranslationScale, glMat4.fromRotationTranslationScale, 2);
+    agreeOn('fromRotationTranslationScale', quats.flatMap((q) => vecs.map((v, i) => [q, v, vecs[(i * 7) % vecs.length]])), mat4.fromRotationTranslationScale,
+      glMat4.fromRotationTranslationScale, 2);
   });
 
   it('fromEuler at 0, ±1e-30, 1e-7, ±π/2 (gimbal lock), ±π in all six orders', () => {
@@ -375,7 +389,8 @@ describe('mat4 agrees with gl-matrix 3.4.4 on structured inputs (axes, zeros, 1e
 
   it('decompose and getRotation agree on structured T·R·S; ours is finite on the zero matrix', () => {
     const worst = new Worst();
-    const q1 = new Float32Array(4), q2 = new Float32Array(4), t1 = new Float32Array(3), t2 = new Float32Array(3), s1 = new Float32Array(3), s2 = new Float32Array(3);
+    const q1 = new Float32Array(4), q2 = new Float32Array(4), t1 = new Float32Array(3), t2 = new Float32Array(3),
+      s1 = new Float32Array(3), s2 = new Float32Array(3);
     for (const q of quats) {
       for (const s of [1e-30, 1e-10, 1, 1e10, 1e30]) {
         for (const v of vecs) {
@@ -399,7 +414,8 @@ describe('mat4 agrees with gl-matrix 3.4.4 on structured inputs (axes, zeros, 1e
 
   it('perspective, perspectiveZO and ortho with extreme planes (near 1e-30, far 1e30 and Infinity)', () => {
     const per: number[][] = [];
-    for (const fovy of [1e-7, 0.5, Math.PI / 2, 3]) for (const aspect of [1e-6, 1, 1e6]) for (const [n, f] of [[1e-30, 1], [1e-30, 1e30], [0.1, Infinity], [1, 1e30], [1e-10, 1e-9]]) per.push([fovy, aspect, n, f]);
+    for (const fovy of [1e-7, 0.5, Math.PI / 2, 3]) for (const aspect of [1e-6, 1, 1e6]) for (const [n, f] of [[1e-30, 1], [1e-30, 1e30], [0.1, Infinity],
+      [1, 1e30], [1e-10, 1e-9]]) per.push([fovy, aspect, n, f]);
     agreeOn('perspective', per, mat4.perspective, glMat4.perspective, 1);
     agreeOn('perspectiveZO', per, mat4.perspectiveZO, glMat4.perspectiveZO, 1);
     const box: number[][] = [];
@@ -450,7 +466,8 @@ describe('mat4 agrees with gl-matrix 3.4.4 on structured inputs (axes, zeros, 1e
     expect(differ).toBe(0);
     expect(nulls).toBeLessThan(20);
     worst.expectAtMost(1, 'invertAffine vs gl-matrix invert');
-    report({ module: 'mat4', fn: 'invertAffine', inputs: '10^4 random affine + structured', metric: 'float32 ulps of magnitude vs gl-matrix 3.4.4 invert', worst: worst.value, samples: worst.count, bound: 1 });
+    report({ module: 'mat4', fn: 'invertAffine', inputs: '10^4 random affine + structured', metric: 'float32 ulps of magnitude vs gl-matrix 3.4.4 invert',
+      worst: worst.value, samples: worst.count, bound: 1 });
   });
 
   it('create, clone, copy, fromValues and set are identical on 10^4 random and the structured matrices', () => {

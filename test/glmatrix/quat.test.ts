@@ -142,7 +142,8 @@ describe('agreement with gl-matrix 3.4.4 quat: different expression, within 2 ul
       }
     }
     worst.expectAtMost(1, 'fromEuler vs gl-matrix');
-    report({ module: 'quat', fn: 'fromEuler', inputs: '6 orders × 10^4 random', metric: 'float32 ulps of |result| vs gl-matrix (degrees in)', worst: worst.value, samples: worst.count, bound: 1 });
+    report({ module: 'quat', fn: 'fromEuler', inputs: '6 orders × 10^4 random', metric: 'float32 ulps of |result| vs gl-matrix (degrees in)',
+      worst: worst.value, samples: worst.count, bound: 1 });
   });
   it('gl-matrix fromEuler takes degrees: its fromEuler(90, 0, 0) is our fromEuler(π/2, 0, 0)', () => {
     const ours = quat.fromEuler(new Float32Array(4), Math.PI / 2, 0, 0);
@@ -164,7 +165,9 @@ describe('agreement with gl-matrix 3.4.4 quat: different expression, within 2 ul
       worstGlLen.add(Math.abs(O.norm4(o2) - 1) / ulpF32(1), q);
     }
     worst.expectAtMost(2, 'fromMat3 vs gl-matrix');
-    report({ module: 'quat', fn: 'fromMat3', inputs: '10^4 random + structured', metric: 'float32 ulps of |result| vs gl-matrix (up to sign)', worst: worst.value, samples: worst.count, bound: 2, peer: { name: 'gl-matrix |q|−1 (ulps)', worst: worstGlLen.value, note: 'gl-matrix does not normalize' } });
+    report({ module: 'quat', fn: 'fromMat3', inputs: '10^4 random + structured', metric: 'float32 ulps of |result| vs gl-matrix (up to sign)',
+      worst: worst.value, samples: worst.count, bound: 2,
+      peer: { name: 'gl-matrix |q|−1 (ulps)', worst: worstGlLen.value, note: 'gl-matrix does not normalize' } });
   });
   it('slerp agrees with gl-matrix within 2 ulps where gl-matrix uses its acos branch (1 − cos > 1e-6)', () => {
     const rng = new Rng(108);
@@ -179,7 +182,8 @@ describe('agreement with gl-matrix 3.4.4 quat: different expression, within 2 ul
     }
     expect(worst.count).toBeGreaterThanOrEqual(N);
     worst.expectAtMost(2, 'slerp vs gl-matrix');
-    report({ module: 'quat', fn: 'slerp', inputs: 'random pairs with 1 − |cos| > 1e-5', metric: 'float32 ulps of |result| vs gl-matrix', worst: worst.value, samples: worst.count, bound: 2 });
+    report({ module: 'quat', fn: 'slerp', inputs: 'random pairs with 1 − |cos| > 1e-5', metric: 'float32 ulps of |result| vs gl-matrix', worst: worst.value,
+      samples: worst.count, bound: 2 });
   });
   it('getAxisAngle agrees with gl-matrix within 2 ulps on unit-in-double input', () => {
     const rng = new Rng(110);
@@ -195,7 +199,8 @@ describe('agreement with gl-matrix 3.4.4 quat: different expression, within 2 ul
     expect(worstAngle.count).toBeGreaterThanOrEqual(N);
     worstAngle.expectAtMost(2, 'getAxisAngle angle vs gl-matrix');
     worstAxis.expectAtMost(2, 'getAxisAngle axis vs gl-matrix');
-    report({ module: 'quat', fn: 'getAxisAngle', inputs: '10^4 random unit-in-double q, |w| < 0.99', metric: 'float32 ulps of the angle vs gl-matrix', worst: worstAngle.value, samples: worstAngle.count, bound: 2 });
+    report({ module: 'quat', fn: 'getAxisAngle', inputs: '10^4 random unit-in-double q, |w| < 0.99', metric: 'float32 ulps of the angle vs gl-matrix',
+      worst: worstAngle.value, samples: worstAngle.count, bound: 2 });
     // float32 storage: |q| = 1 ± 1e-7, and gl-matrix’s acos(w) assumes |q| = 1
     const ours = new Worst(), gl = new Worst();
     const a1 = new Float32Array(3), a2 = new Float32Array(3);
@@ -206,7 +211,8 @@ describe('agreement with gl-matrix 3.4.4 quat: different expression, within 2 ul
     }
     ours.expectAtMost(1e-14, 'getAxisAngle vs oracle (float32 q)');
     expect(gl.value).toBeGreaterThan(1e-7);
-    report({ module: 'quat', fn: 'getAxisAngle', inputs: '10^4 random float32 q + structured', metric: 'absolute angle error (rad) vs exact oracle', worst: ours.value, samples: ours.count, bound: 1e-14, peer: { name: 'gl-matrix getAxisAngle', worst: gl.value } });
+    report({ module: 'quat', fn: 'getAxisAngle', inputs: '10^4 random float32 q + structured', metric: 'absolute angle error (rad) vs exact oracle',
+      worst: ours.value, samples: ours.count, bound: 1e-14, peer: { name: 'gl-matrix getAxisAngle', worst: gl.value } });
   });
   it('angle agrees with gl-matrix getAngle within 2 ulps on unit-in-double input', () => {
     const rng = new Rng(111);
@@ -220,7 +226,8 @@ describe('agreement with gl-matrix 3.4.4 quat: different expression, within 2 ul
     }
     expect(worst.count).toBeGreaterThanOrEqual(N);
     worst.expectAtMost(2, 'angle vs gl-matrix getAngle');
-    report({ module: 'quat', fn: 'angle', inputs: 'random unit-in-double pairs, angle in [0.5, π − 0.5]', metric: 'float32 ulps of the angle vs gl-matrix getAngle', worst: worst.value, samples: worst.count, bound: 2 });
+    report({ module: 'quat', fn: 'angle', inputs: 'random unit-in-double pairs, angle in [0.5, π − 0.5]',
+      metric: 'float32 ulps of the angle vs gl-matrix getAngle', worst: worst.value, samples: worst.count, bound: 2 });
     const ours = new Worst(), gl = new Worst();
     let glNaN = 0;
     for (const [a, b] of pairs(119)) {
@@ -233,7 +240,9 @@ describe('agreement with gl-matrix 3.4.4 quat: different expression, within 2 ul
     ours.expectAtMost(1e-15, 'angle vs oracle (float32 pairs)');
     expect(gl.value).toBeGreaterThan(1e-4);
     expect(glNaN).toBeGreaterThan(0);
-    report({ module: 'quat', fn: 'angle', inputs: '10^4 float32 pairs: random, q vs −q, 1e-7..1e-2 apart', metric: 'absolute error (rad) vs exact oracle', worst: ours.value, samples: ours.count, bound: 1e-15, peer: { name: 'gl-matrix getAngle', worst: gl.value, note: `worst of its finite results; ${glNaN} NaN` } });
+    report({ module: 'quat', fn: 'angle', inputs: '10^4 float32 pairs: random, q vs −q, 1e-7..1e-2 apart', metric: 'absolute error (rad) vs exact oracle',
+      worst: ours.value, samples: ours.count, bound: 1e-15,
+      peer: { name: 'gl-matrix getAngle', worst: gl.value, note: `worst of its finite results; ${glNaN} NaN` } });
   });
   it('rotationTo agrees with gl-matrix within 2 ulps away from antiparallel (a·b > −0.9)', () => {
     const rng = new Rng(112);
@@ -248,7 +257,8 @@ describe('agreement with gl-matrix 3.4.4 quat: different expression, within 2 ul
     }
     expect(worst.count).toBeGreaterThanOrEqual(N);
     worst.expectAtMost(2, 'rotationTo vs gl-matrix');
-    report({ module: 'quat', fn: 'rotationTo', inputs: '10^4 random unit pairs, a·b > −0.9', metric: 'float32 ulps of |result| vs gl-matrix', worst: worst.value, samples: worst.count, bound: 2 });
+    report({ module: 'quat', fn: 'rotationTo', inputs: '10^4 random unit pairs, a·b > −0.9', metric: 'float32 ulps of |result| vs gl-matrix',
+      worst: worst.value, samples: worst.count, bound: 2 });
   });
 });
 
@@ -262,7 +272,8 @@ describe('where gl-matrix 3.4.4 quat is wrong: the oracle decides, and the diffe
     }
     expect(nan / qs.length).toBeGreaterThan(0.3);
     expect(nan / qs.length).toBeLessThan(0.7);
-    report({ module: 'quat', fn: 'angle', inputs: 'angle(q, q), 10^4 random unit q', metric: 'NaN results', worst: 0, samples: qs.length, bound: 0, peer: { name: 'gl-matrix getAngle', worst: nan, note: 'acos(2d² − 1) without clamp' } });
+    report({ module: 'quat', fn: 'angle', inputs: 'angle(q, q), 10^4 random unit q', metric: 'NaN results', worst: 0, samples: qs.length, bound: 0,
+      peer: { name: 'gl-matrix getAngle', worst: nan, note: 'acos(2d² − 1) without clamp' } });
   });
   it('getAngle loses tiny rotations (acos near 1); angle keeps them to 1e-8 relative', () => {
     const rng = new Rng(114);
@@ -280,7 +291,8 @@ describe('where gl-matrix 3.4.4 quat is wrong: the oracle decides, and the diffe
     }
     worstOurs.expectAtMost(1e-8, 'angle, 1e-6..1e-3 rad');
     expect(worstGl.value).toBeGreaterThan(0.1);
-    report({ module: 'quat', fn: 'angle', inputs: '10^4 pairs 1e-6..1e-3 rad apart', metric: 'relative error vs exact-product oracle', worst: worstOurs.value, samples: worstOurs.count, bound: 1e-8, peer: { name: 'gl-matrix getAngle', worst: worstGl.value, note: `worst of its finite results; ${glNaN} NaN` } });
+    report({ module: 'quat', fn: 'angle', inputs: '10^4 pairs 1e-6..1e-3 rad apart', metric: 'relative error vs exact-product oracle', worst: worstOurs.value,
+      samples: worstOurs.count, bound: 1e-8, peer: { name: 'gl-matrix getAngle', worst: worstGl.value, note: `worst of its finite results; ${glNaN} NaN` } });
   });
   it('getAxisAngle is NaN in gl-matrix when w rounds above 1 (norm drift); ours is finite and accurate', () => {
     const rng = new Rng(115);
@@ -299,7 +311,8 @@ describe('where gl-matrix 3.4.4 quat is wrong: the oracle decides, and the diffe
     }
     expect(nan).toBe(N);
     worst.expectAtMost(1e-14, 'getAxisAngle with w > 1');
-    report({ module: 'quat', fn: 'getAxisAngle', inputs: '10^4 small rotations with w rounded above 1', metric: 'relative angle error', worst: worst.value, samples: worst.count, bound: 1e-14, peer: { name: 'gl-matrix getAxisAngle', worst: nan, note: 'NaN count: acos(w > 1)' } });
+    report({ module: 'quat', fn: 'getAxisAngle', inputs: '10^4 small rotations with w rounded above 1', metric: 'relative angle error', worst: worst.value,
+      samples: worst.count, bound: 1e-14, peer: { name: 'gl-matrix getAxisAngle', worst: nan, note: 'NaN count: acos(w > 1)' } });
   });
   it('gl-matrix slerp drifts off unit length when 1 − cos ≤ 1e-6 (plain lerp); ours stays unit', () => {
     const rng = new Rng(116);
@@ -320,7 +333,8 @@ describe('where gl-matrix 3.4.4 quat is wrong: the oracle decides, and the diffe
     ours.expectAtMost(2, 'slerp |q| − 1 in ulps');
     angleErr.expectAtMost(2.5e-7, 'slerp vs oracle');
     expect(gl.value).toBeGreaterThan(ours.value + 1);
-    report({ module: 'quat', fn: 'slerp', inputs: '10^4 pairs 1.5e-3..2.8e-3 rad apart (gl-matrix lerp branch)', metric: '| |q| − 1 | in float32 ulps of 1', worst: ours.value, samples: ours.count, bound: 2, peer: { name: 'gl-matrix slerp', worst: gl.value, note: 'lerp without renormalizing' } });
+    report({ module: 'quat', fn: 'slerp', inputs: '10^4 pairs 1.5e-3..2.8e-3 rad apart (gl-matrix lerp branch)', metric: '| |q| − 1 | in float32 ulps of 1',
+      worst: ours.value, samples: ours.count, bound: 2, peer: { name: 'gl-matrix slerp', worst: gl.value, note: 'lerp without renormalizing' } });
   });
   it('fromMat3 of a slightly scaled matrix is unit (gl-matrix’s is not)', () => {
     const o1 = new Float32Array(4), o2 = new Float32Array(4);
@@ -339,7 +353,8 @@ describe('where gl-matrix 3.4.4 quat is wrong: the oracle decides, and the diffe
     }
     worst.expectAtMost(2e-6, 'fromMat3 angle');
     expect(worstGl.value).toBeGreaterThan(2 * ulpF32(1));
-    report({ module: 'quat', fn: 'fromMat3', inputs: '10^4 float32 rotations × (1 ± 1e-6)', metric: 'rotation angle error (rad)', worst: worst.value, samples: worst.count, bound: 2e-6, peer: { name: 'gl-matrix | |q| − 1 |', worst: worstGl.value } });
+    report({ module: 'quat', fn: 'fromMat3', inputs: '10^4 float32 rotations × (1 ± 1e-6)', metric: 'rotation angle error (rad)', worst: worst.value,
+      samples: worst.count, bound: 2e-6, peer: { name: 'gl-matrix | |q| − 1 |', worst: worstGl.value } });
   });
 });
 
@@ -371,7 +386,8 @@ describe('agreement with gl-matrix 3.4.4 quat: construction, nlerp, and structur
     }
     expect(worst.count).toBeGreaterThan(N);
     worst.expectAtMost(2, 'nlerp vs gl-matrix normalize(lerp)');
-    report({ module: 'quat', fn: 'nlerp', inputs: '10^4 pairs: random, q vs −q, 1e-7..1e-2 apart, structured', metric: 'float32 ulps of |result| vs gl-matrix normalize(lerp) in double', worst: worst.value, samples: worst.count, bound: 2 });
+    report({ module: 'quat', fn: 'nlerp', inputs: '10^4 pairs: random, q vs −q, 1e-7..1e-2 apart, structured',
+      metric: 'float32 ulps of |result| vs gl-matrix normalize(lerp) in double', worst: worst.value, samples: worst.count, bound: 2 });
   });
 
   it('fromEuler agrees on structured angles (gimbal lock included) in all six orders', () => {
@@ -388,11 +404,13 @@ describe('agreement with gl-matrix 3.4.4 quat: construction, nlerp, and structur
       }
     }
     worst.expectAtMost(2, 'fromEuler vs gl-matrix (structured)');
-    report({ module: 'quat', fn: 'fromEuler', inputs: `6 orders × ${angles.length}³ structured angles`, metric: 'float32 ulps of |result| vs gl-matrix (degrees in)', worst: worst.value, samples: worst.count, bound: 2 });
+    report({ module: 'quat', fn: 'fromEuler', inputs: `6 orders × ${angles.length}³ structured angles`,
+      metric: 'float32 ulps of |result| vs gl-matrix (degrees in)', worst: worst.value, samples: worst.count, bound: 2 });
   });
 
   it('rotationTo agrees within 2 ulps on pairs of signed axes, diagonals and equal vectors (a·b > −0.9)', () => {
-    const vs = [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1], [Math.SQRT1_2, Math.SQRT1_2, 0], [0, -Math.SQRT1_2, Math.SQRT1_2], [1, 1e-30, 0]].map((v) => Float32Array.from(v));
+    const vs = [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1], [Math.SQRT1_2, Math.SQRT1_2, 0], [0, -Math.SQRT1_2, Math.SQRT1_2],
+      [1, 1e-30, 0]].map((v) => Float32Array.from(v));
     const o1 = new Float32Array(4), o2 = new Float32Array(4);
     const worst = new Worst();
     for (const a of vs) for (const b of vs) {
@@ -417,7 +435,8 @@ describe('agreement with gl-matrix 3.4.4 quat: construction, nlerp, and structur
         expect(Array.from(o1)).toEqual(Array.from(o2));
       }
     }
-    const vs = [[0, 0, 0], [1, 0, 0], [0, -1, 0], [0, 0, 1], [1e-30, 1e-30, 1e-30], [1e30, -2e30, 3e30], [1e-40, 0, 0], [3e38, 0, 0]].map((v) => Float32Array.from(v));
+    const vs = [[0, 0, 0], [1, 0, 0], [0, -1, 0], [0, 0, 1], [1e-30, 1e-30, 1e-30], [1e30, -2e30, 3e30], [1e-40, 0, 0],
+      [3e38, 0, 0]].map((v) => Float32Array.from(v));
     const r1 = new Float32Array(3), r2 = new Float32Array(3);
     for (const q of quats(123, 100)) {
       for (const v of vs) {

@@ -23,7 +23,8 @@ function same(a: ArrayLike<number>, b: ArrayLike<number>): boolean {
 }
 
 /** Counts inputs where raymath and gl-matrix differ in any bit (=== semantics). */
-function expectIdentical(name: string, ours: (out: V, a: V, b: V) => ArrayLike<number> | number | boolean, theirs: (out: V, a: V, b: V) => ArrayLike<number> | number | boolean): void {
+function expectIdentical(name: string, ours: (out: V, a: V, b: V) => ArrayLike<number> | number | boolean,
+  theirs: (out: V, a: V, b: V) => ArrayLike<number> | number | boolean): void {
   let differ = 0, count = 0, nans = 0;
   let first: unknown, firstNaN: unknown;
   const o1 = new Float32Array(3), o2 = new Float32Array(3);
@@ -44,7 +45,8 @@ function expectIdentical(name: string, ours: (out: V, a: V, b: V) => ArrayLike<n
   }
   expect(nans, `${name}: NaN on ${nans} of ${count} finite inputs, first ${JSON.stringify(firstNaN)}`).toBe(0);
   expect(differ, `${name}: ${differ} of ${count} differ, first ${JSON.stringify(first)}`).toBe(0);
-  report({ module: 'vec3', fn: name, inputs: `${count} random + structured + near-parallel`, metric: 'bitwise agreement with gl-matrix', worst: 0, samples: count, bound: 0, peer: { name: 'gl-matrix 3.4.4', worst: 0, note: 'identical' } });
+  report({ module: 'vec3', fn: name, inputs: `${count} random + structured + near-parallel`, metric: 'bitwise agreement with gl-matrix', worst: 0,
+    samples: count, bound: 0, peer: { name: 'gl-matrix 3.4.4', worst: 0, note: 'identical' } });
 }
 
 describe('vec3 agrees bit for bit with gl-matrix where both evaluate the same expression', () => {
@@ -157,7 +159,8 @@ describe('vec3 agrees with gl-matrix within 2 float32 ulps where the expressions
       worst.add(err, [a, b, t]);
     }
     worst.expectAtMost(2, 'lerp vs gl-matrix');
-    report({ module: 'vec3', fn: 'lerp', inputs: `${worst.count} random + structured, t in [-0.5, 1.5)`, metric: "float32 ulps of the inputs' magnitude", worst: worst.value, samples: worst.count, bound: 2, peer: { name: 'gl-matrix 3.4.4', worst: worst.value, note: 'a + t(b - a)' } });
+    report({ module: 'vec3', fn: 'lerp', inputs: `${worst.count} random + structured, t in [-0.5, 1.5)`, metric: "float32 ulps of the inputs' magnitude",
+      worst: worst.value, samples: worst.count, bound: 2, peer: { name: 'gl-matrix 3.4.4', worst: worst.value, note: 'a + t(b - a)' } });
   });
 
   it('angle away from 0 and π (where acos is well conditioned)', () => {
@@ -173,7 +176,8 @@ describe('vec3 agrees with gl-matrix within 2 float32 ulps where the expressions
     }
     expect(n).toBeGreaterThan(10000);
     worst.expectAtMost(2, 'angle vs gl-matrix');
-    report({ module: 'vec3', fn: 'angle', inputs: `${n} random pairs with 1e-3 < θ < π − 1e-3`, metric: 'float32 ulps of the result', worst: worst.value, samples: worst.count, bound: 2, peer: { name: 'gl-matrix 3.4.4', worst: worst.value } });
+    report({ module: 'vec3', fn: 'angle', inputs: `${n} random pairs with 1e-3 < θ < π − 1e-3`, metric: 'float32 ulps of the result', worst: worst.value,
+      samples: worst.count, bound: 2, peer: { name: 'gl-matrix 3.4.4', worst: worst.value } });
   });
 
   it('transformNormal against mat3.normalFromMat4 + transformMat3 + normalize for affine matrices', () => {
@@ -193,7 +197,8 @@ describe('vec3 agrees with gl-matrix within 2 float32 ulps where the expressions
       worst.add(ulpErrorOfMagnitude(o1, o2), [n, m]);
     }
     worst.expectAtMost(2, 'transformNormal vs gl-matrix');
-    report({ module: 'vec3', fn: 'transformNormal', inputs: '10^4 random affine (|det| ≥ 0.05)', metric: "float32 ulps of the result's magnitude", worst: worst.value, samples: worst.count, bound: 2, peer: { name: 'gl-matrix 3.4.4 (normalFromMat4 in double)', worst: worst.value } });
+    report({ module: 'vec3', fn: 'transformNormal', inputs: '10^4 random affine (|det| ≥ 0.05)', metric: "float32 ulps of the result's magnitude",
+      worst: worst.value, samples: worst.count, bound: 2, peer: { name: 'gl-matrix 3.4.4 (normalFromMat4 in double)', worst: worst.value } });
   });
 
   it('triangleNormal against gl-matrix’s sub, cross and normalize', () => {
@@ -215,7 +220,10 @@ describe('vec3 agrees with gl-matrix within 2 float32 ulps where the expressions
     agree.expectAtMost(2, 'triangleNormal vs gl-matrix (double temporaries)');
     ours.expectAtMost(1, 'triangleNormal vs exact');
     expect(glF32.value).toBeGreaterThan(2);
-    report({ module: 'vec3', fn: 'triangleNormal', inputs: '10^4 random triangles in [-10, 10)³', metric: "float32 ulps of the result's magnitude (exact reference)", worst: ours.value, samples: ours.count, bound: 1, peer: { name: 'gl-matrix sub/cross/normalize, Float32Array temporaries', worst: glF32.value }, note: `agreement with the same gl-matrix chain on Float64Array temporaries: ${agree.value.toPrecision(3)} ulps` });
+    report({ module: 'vec3', fn: 'triangleNormal', inputs: '10^4 random triangles in [-10, 10)³',
+      metric: "float32 ulps of the result's magnitude (exact reference)", worst: ours.value, samples: ours.count, bound: 1,
+      peer: { name: 'gl-matrix sub/cross/normalize, Float32Array temporaries', worst: glF32.value },
+      note: `agreement with the same gl-matrix chain on Float64Array temporaries: ${agree.value.toPrecision(3)} ulps` });
   });
 });
 
@@ -259,7 +267,8 @@ describe('where gl-matrix is wrong, raymath follows the oracle (and gl-matrix’
     const a = Float32Array.of(1, 0, 0), b = Float32Array.of(1, 2 ** -30, 0);
     expect(glVec3.angle(a, b)).toBe(0);
     expect(vec3.angle(a, b)).toBe(Math.atan(2 ** -30));
-    report({ module: 'vec3', fn: 'angle', inputs: '10^4 near-parallel / antiparallel float32 pairs', metric: 'relative error near 0, absolute near π (radians)', worst: ours.value, samples: ours.count, bound: 1e-15, peer: { name: 'gl-matrix 3.4.4 (acos)', worst: theirs.value } });
+    report({ module: 'vec3', fn: 'angle', inputs: '10^4 near-parallel / antiparallel float32 pairs', metric: 'relative error near 0, absolute near π (radians)',
+      worst: ours.value, samples: ours.count, bound: 1e-15, peer: { name: 'gl-matrix 3.4.4 (acos)', worst: theirs.value } });
   });
 
   it('transformNormal gives the flattened surface’s normal where normalFromMat4 is null', () => {
@@ -282,10 +291,12 @@ describe('vec3 transforms agree with gl-matrix on structured matrices (axis turn
   function structuredMatrices(): V[] {
     const out: V[] = [glMat4.create() as V];
     for (const t of [0.5, Math.PI / 2, Math.PI, -2]) {
-      out.push(glMat4.fromXRotation(new Float32Array(16), t) as V, glMat4.fromYRotation(new Float32Array(16), t) as V, glMat4.fromZRotation(new Float32Array(16), t) as V);
+      out.push(glMat4.fromXRotation(new Float32Array(16), t) as V, glMat4.fromYRotation(new Float32Array(16), t) as V,
+        glMat4.fromZRotation(new Float32Array(16), t) as V);
     }
     for (const s of [1e-30, 1e30, 1e-10, 1e10]) {
-      out.push(glMat4.fromScaling(new Float32Array(16), [s, s, s]) as V, glMat4.fromScaling(new Float32Array(16), [s, 1, 1 / s]) as V, glMat4.fromScaling(new Float32Array(16), [-s, 1, 1]) as V);
+      out.push(glMat4.fromScaling(new Float32Array(16), [s, s, s]) as V, glMat4.fromScaling(new Float32Array(16), [s, 1, 1 / s]) as V,
+        glMat4.fromScaling(new Float32Array(16), [-s, 1, 1]) as V);
       out.push(glMat4.fromTranslation(new Float32Array(16), [s, -s, 1]) as V);
     }
     return out;

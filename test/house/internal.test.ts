@@ -14,8 +14,12 @@ const LIST = JSON.parse(readFileSync(new URL('../../src/modules.json', import.me
 /** The names of the exports of `text` whose doc comment (or a comment just above) says `@internal`. */
 function internalExports(text: string): string[] {
   const found: string[] = [];
-  const re =
-    /\/\*\*((?:[^*]|\*(?!\/))*)\*\/\s*(?:\/\/[^\n]*\n\s*)*export\s+(?:declare\s+)?(?:async\s+)?(?:function\*?|const|let|class|interface|type|enum)\s+([A-Za-z_$][\w$]*)/g;
+  // a doc comment, any line comments, then the export (two literals joined: neither has a top-level `|`)
+  const re = new RegExp(
+    /\/\*\*((?:[^*]|\*(?!\/))*)\*\/\s*(?:\/\/[^\n]*\n\s*)*/.source +
+      /export\s+(?:declare\s+)?(?:async\s+)?(?:function\*?|const|let|class|interface|type|enum)\s+([A-Za-z_$][\w$]*)/.source,
+    'g',
+  );
   for (const m of text.matchAll(re)) if (/@internal\b/.test(m[1])) found.push(m[2]);
   return found;
 }

@@ -137,7 +137,8 @@ describe('batch.transformBoxes equals aabb.transform exactly', () => {
     expect(arr(boxes)).toEqual(arr(want));
   });
 
-  it('on the tightest-box cases (exact maps, magnitudes 2^±60 to the whole float32 range, subnormals, cancellation, near ±2^k, within 2^-50 of a float32, absorbed then cancelled), fast and cold paths, in place too', () => {
+  it('on the tightest-box cases (exact maps, magnitudes 2^±60 to the whole float32 range, subnormals, cancellation, near ±2^k, within 2^-50 of a float32, ' +
+    'absorbed then cancelled), fast and cold paths, in place too', () => {
     const all = tightBoxCases(1702, 4500);
     const packed = new Float32Array(6 * all.length);
     all.forEach(({ box }, i) => { packed.set(box.min, 6 * i); packed.set(box.max, 6 * i + 3); });

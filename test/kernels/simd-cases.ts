@@ -21,7 +21,8 @@ export function firstDifference(got: ArrayLike<number>, want: ArrayLike<number>)
 
 export function matrices(rng: Rng): [string, Matrix][] {
   const out: [string, Matrix][] = [];
-  for (let i = 0; i < 3; i++) out.push([`affine ${i}`, randomAffine(rng, false)], [`mirror ${i}`, randomAffine(rng, true)], [`projective ${i}`, randomProjective(rng)]);
+  for (let i = 0; i < 3; i++) out.push([`affine ${i}`, randomAffine(rng, false)], [`mirror ${i}`, randomAffine(rng, true)],
+    [`projective ${i}`, randomProjective(rng)]);
   out.push(['perspective', perspective64(1, 1.5, 0.1, 100)]);
   out.push(['flattening scale (0, 1, 1)', Float32Array.of(0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 1, 2, 3, 1)]);
   out.push(['w = 2 everywhere', Float32Array.of(2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 2)]);
@@ -153,7 +154,8 @@ export function adversarialRays(rng: Rng, boxes: Float32Array): [string, TestRay
     const d = Float32Array.from(c, (v, k) => v - o[k]);
     const t = entryDistance(o, d, boxes, j);
     if (!(t > 0 && t < Infinity)) continue;
-    for (const f of [1, 1 - 2 ** -52, 1 - 2 ** -51, 1 - 2 ** -48, 1 + 2 ** -52]) out.push([`tMax touching box ${j} (×${f})`, at(Array.from(o), Array.from(d), t * f)]);
+    for (const f of [1, 1 - 2 ** -52, 1 - 2 ** -51, 1 - 2 ** -48, 1 + 2 ** -52]) out.push([`tMax touching box ${j} (×${f})`,
+      at(Array.from(o), Array.from(d), t * f)]);
     r++;
   }
   return out;
@@ -177,7 +179,8 @@ export function frustums(rng: Rng): [string, { data: Float32Array }][] {
   };
   out.push(['perspective', { data: fromMatrix(perspective64(1, 1.5, 0.1, 100)) }]);
   out.push(['projective', { data: fromMatrix(randomProjective(rng)) }]);
-  for (let i = 0; i < 3; i++) out.push([`random planes ${i}`, { data: Float32Array.from({ length: 24 }, (_, k) => (k % 4 === 3 ? rng.range(-5, 5) : rng.range(-1, 1))) }]);
+  for (let i = 0; i < 3; i++) out.push([`random planes ${i}`,
+    { data: Float32Array.from({ length: 24 }, (_, k) => (k % 4 === 3 ? rng.range(-5, 5) : rng.range(-1, 1))) }]);
   const zeros = Float32Array.from({ length: 24 }, (_, k) => (k % 4 === 3 ? rng.range(0, 8) : [0, -0, 1, -1][rng.int(4)]));
   out.push(['±0 and ±1 normals', { data: zeros }]);
   // d = ±0: tiny boxes near the origin are within the absolute floor of the pad
@@ -207,7 +210,8 @@ export type BatchLike = Omit<SimdLike, 'supported' | 'createArena'>;
  * 63–65 and 257, every matrix kind, adversarial elements, rays and frustums. `switches` forces the SIMD
  * path at every count. Returns the number of comparisons, SIMD calls made and the failures.
  */
-export function agreement(simd: SimdLike, batch: BatchLike, switches: { minCount: number; calls: number }, seed = 1405): { checks: number; simdCalls: number; failures: string[] } {
+export function agreement(simd: SimdLike, batch: BatchLike, switches: { minCount: number; calls: number },
+  seed = 1405): { checks: number; simdCalls: number; failures: string[] } {
   const rng = new Rng(seed);
   const failures: string[] = [];
   const arena = simd.createArena(1 << 22);

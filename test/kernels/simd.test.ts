@@ -140,7 +140,8 @@ describe('simd.transformBoxes rounds to the tightest float32 box as batch does',
     expect(directed).toBeGreaterThan(100); // round-to-nearest would differ from this result
   });
 
-  it('the tightest-box cases (exact maps, magnitudes, subnormals, cancellation, the float32 range) agree bit for bit, each box in lane 0, lane 1 and the tail', () => {
+  it('the tightest-box cases (exact maps, magnitudes, subnormals, cancellation, the float32 range) agree bit for bit, each box in lane ' +
+    '0, lane 1 and the tail', () => {
     simdSwitch.minCount = 0;
     const cases = tightBoxCases(1703, 2700);
     // an identity, a signed permutation and the generated maps, over boxes of every regime

@@ -25,7 +25,8 @@ interface Case {
 function randomCase(rng: Rng, i: number): Case {
   const q0 = rng.quat();
   const r = rng.next();
-  const angle = i % 50 === 0 ? 0 : i % 50 === 1 ? 1e-5 : i % 50 === 2 ? Math.PI * (1 - 1e-6) : r < 0.7 ? Math.PI * rng.next() : Math.PI * (0.8 + 0.2 * rng.next());
+  const angle = i % 50 === 0 ? 0 : i % 50 === 1 ? 1e-5 : i % 50 === 2 ? Math.PI * (1 - 1e-6) : r < 0.7 ?
+    Math.PI * rng.next() : Math.PI * (0.8 + 0.2 * rng.next());
   const q1 = qmul(q0, axisAngle(rng.unitVec3(), angle));
   const s0: V3 = [rng.range(0.3, 3), rng.range(0.3, 3), rng.range(0.3, 3)];
   const s1: V3 = rng.next() < 0.2 ? [...s0] : [rng.range(0.3, 3), rng.range(0.3, 3), rng.range(0.3, 3)];
@@ -86,7 +87,8 @@ interface SweepStats {
  * Runs `count` random animations of a box given by its corners: the bound must contain the oracle's
  * moving box at 1001 times and src's interpolate + aabb.transform at 500 times; returns tightness.
  */
-function runSweeps(seed: number, count: number, makeBox: (rng: Rng) => { points: V3[]; bound: (a: AnimatedTransform, out: AABB) => AABB; aabb?: { min: Float32Array; max: Float32Array } }): SweepStats {
+function runSweeps(seed: number, count: number,
+  makeBox: (rng: Rng) => { points: V3[]; bound: (a: AnimatedTransform, out: AABB) => AABB; aabb?: { min: Float32Array; max: Float32Array } }): SweepStats {
   const rng = new Rng(seed);
   const ratio = new Worst();
   let sum = 0, n = 0, keyFails = 0, keyMiss = 0;
@@ -146,13 +148,15 @@ describe('AnimatedTransform.interpolate', () => {
         expectNoNaN(out, 'interpolate');
         for (let col = 0; col < 4; col++) {
           const scale = Math.hypot(key[4 * col], key[4 * col + 1], key[4 * col + 2]);
-          for (let r = 0; r < 4; r++) worst.add(Math.abs(out[4 * col + r] - key[4 * col + r]) / ulpF32(col === 3 ? Math.max(Math.abs(key[4 * col + r]), 1e-30) : scale), { i, col, r });
+          for (let r = 0; r < 4; r++) worst.add(Math.abs(out[4 * col + r] - key[4 * col + r]) / ulpF32(col === 3 ? Math.max(Math.abs(key[4 * col + r]),
+            1e-30) : scale), { i, col, r });
         }
       }
     }
     expect(mirrored).toBeGreaterThan(250);
     worst.expectAtMost(4, 'key round trip (float32 ulps of the column length)');
-    report({ module: 'animate', fn: 'interpolate', inputs: '1000 random TRS key pairs at the key times (30% mirrored)', metric: 'float32 ulps of the column length', worst: worst.value, samples: worst.count, bound: 4 });
+    report({ module: 'animate', fn: 'interpolate', inputs: '1000 random TRS key pairs at the key times (30% mirrored)',
+      metric: 'float32 ulps of the column length', worst: worst.value, samples: worst.count, bound: 4 });
   });
 
   it('matches the float64 oracle (lerp T, shortest-path slerp R, lerp S) at random times', () => {
@@ -172,7 +176,8 @@ describe('AnimatedTransform.interpolate', () => {
       }
     }
     worst.expectAtMost(1e-6, 'relative error vs oracle');
-    report({ module: 'animate', fn: 'interpolate', inputs: '1000 random key pairs x 10 random times', metric: 'max |error| / max |entry|', worst: worst.value, samples: worst.count, bound: 1e-6 });
+    report({ module: 'animate', fn: 'interpolate', inputs: '1000 random key pairs x 10 random times', metric: 'max |error| / max |entry|', worst: worst.value,
+      samples: worst.count, bound: 1e-6 });
   });
 
   it('two mirrored keys interpolate as a proper motion: det < 0 throughout, rotation at constant speed', () => {
@@ -238,7 +243,9 @@ describe('AnimatedTransform.interpolate', () => {
     }
     ours.expectAtMost(1e-6, 'mirrored key round trip');
     expect(theirs.value).toBeGreaterThan(0.1);
-    report({ module: 'animate', fn: 'interpolate', inputs: '200 mirrored keys (mirror on a random axis), at the key time', metric: 'max |error| / max |entry|', worst: ours.value, samples: ours.count, bound: 1e-6, peer: { name: 'gl-matrix getRotation/getScaling + fromRotationTranslationScale', worst: theirs.value } });
+    report({ module: 'animate', fn: 'interpolate', inputs: '200 mirrored keys (mirror on a random axis), at the key time', metric: 'max |error| / max |entry|',
+      worst: ours.value, samples: ours.count, bound: 1e-6,
+      peer: { name: 'gl-matrix getRotation/getScaling + fromRotationTranslationScale', worst: theirs.value } });
   });
 
   it('clamps time to [startTime, endTime]; equal times and NaN give the start key', () => {
@@ -304,7 +311,11 @@ describe('AnimatedTransform.motionBounds', () => {
       return { points: corners(box), bound: (a, out) => a.motionBounds(out, box), aabb: box };
     });
     expect(stats.keyUnionFailures).toBeGreaterThan(30);
-    report({ module: 'animate', fn: 'motionBounds', inputs: '300 random animations (rotation <= 180°, T, non-uniform S, 30% mirrored), AABB', metric: 'bound extent / swept extent per axis (containment: 0 misses at 1001 + 500 times)', worst: stats.worstRatio, samples: stats.cases * 3, bound: 1.25, peer: { name: 'union of key boxes', worst: stats.keyUnionFailures / stats.cases, note: `fails containment in ${stats.keyUnionFailures}/${stats.cases} animations, worst miss ${stats.worstKeyUnionMiss.toFixed(3)} of the box magnitude` }, note: `mean ratio ${stats.meanRatio.toFixed(4)}` });
+    report({ module: 'animate', fn: 'motionBounds', inputs: '300 random animations (rotation <= 180°, T, non-uniform S, 30% mirrored), AABB',
+      metric: 'bound extent / swept extent per axis (containment: 0 misses at 1001 + 500 times)', worst: stats.worstRatio, samples: stats.cases * 3,
+      bound: 1.25, peer: { name: 'union of key boxes', worst: stats.keyUnionFailures / stats.cases,
+      note: `fails containment in ${stats.keyUnionFailures}/${stats.cases} animations, worst miss ${stats.worstKeyUnionMiss.toFixed(3)} of the box magnitude` },
+      note: `mean ratio ${stats.meanRatio.toFixed(4)}` });
   });
 
   it('motionBoundsOBB contains the moving OBB on 300 random animations, within 1.25x of its swept AABB extent', () => {
@@ -316,7 +327,9 @@ describe('AnimatedTransform.motionBounds', () => {
       return { points: obbCorners(c, h, rot), bound: (a, out) => a.motionBoundsOBB(out, obb) };
     });
     expect(stats.keyUnionFailures).toBeGreaterThan(30);
-    report({ module: 'animate', fn: 'motionBoundsOBB', inputs: '300 random animations of random OBBs', metric: 'bound extent / swept AABB extent per axis (0 misses at 1001 times)', worst: stats.worstRatio, samples: stats.cases * 3, bound: 1.25, note: `mean ratio ${stats.meanRatio.toFixed(4)}; key-box union fails in ${stats.keyUnionFailures}/${stats.cases}` });
+    report({ module: 'animate', fn: 'motionBoundsOBB', inputs: '300 random animations of random OBBs',
+      metric: 'bound extent / swept AABB extent per axis (0 misses at 1001 times)', worst: stats.worstRatio, samples: stats.cases * 3, bound: 1.25,
+      note: `mean ratio ${stats.meanRatio.toFixed(4)}; key-box union fails in ${stats.keyUnionFailures}/${stats.cases}` });
   });
 
   it('a box rotating 90° about z bulges (√2 − 1)·h past the key boxes; the bound contains the bulge and is exact in z', () => {
@@ -353,7 +366,9 @@ describe('AnimatedTransform.motionBounds', () => {
       expect(bound.min[a]).toBeLessThanOrEqual(swept.min[a]);
       expect((bound.max[a] - bound.min[a]) / (swept.max[a] - swept.min[a])).toBeLessThan(1.1);
     }
-    report({ module: 'animate', fn: 'motionBounds', inputs: 'square of half side 1 turning 45° about z (22.5° to 67.5°)', metric: 'bound extent / swept extent (x)', worst: (bound.max[0] - bound.min[0]) / (swept.max[0] - swept.min[0]), samples: 1, peer: { name: 'union of key boxes', worst: bulge, note: 'misses the bulge by 0.107 per side' } });
+    report({ module: 'animate', fn: 'motionBounds', inputs: 'square of half side 1 turning 45° about z (22.5° to 67.5°)',
+      metric: 'bound extent / swept extent (x)', worst: (bound.max[0] - bound.min[0]) / (swept.max[0] - swept.min[0]), samples: 1,
+      peer: { name: 'union of key boxes', worst: bulge, note: 'misses the bulge by 0.107 per side' } });
   });
 
   it('translation and scale alone (no rotation) give the key-box union, up to the rounding pad', () => {

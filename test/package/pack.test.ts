@@ -89,7 +89,16 @@ describe('the tarball', () => {
   it('holds only the builds, their types and maps, package.json, README, LICENSE, CHANGELOG and the documents README shows: no src, tests or bench', () => {
     for (const p of packed) {
       expect(p, p).toMatch(
-        /^(dist\/(esm|cjs|types)\/([\w-]+\/)?[\w.-]+|dist\/raymath\.iife\.min\.js(\.map)?|package\.json|README\.md|LICENSE|CHANGELOG\.md|ARCHITECTURE\.md|docs\/(chapter|accuracy|stability)\.md|docs\/bench\/README\.md|docs\/bench\/(results|sizes)\.json|docs\/bench\/[\w-]+\.svg|docs\/demo\/screenshot\.png)$/,
+        new RegExp(
+          '^(' +
+            /dist\/(esm|cjs|types)\/([\w-]+\/)?[\w.-]+|dist\/raymath\.iife\.min\.js(\.map)?|package\.json|README\.md|LICENSE|CHANGELOG\.md|ARCHITECTURE\.md/
+              .source +
+            '|' +
+            /docs\/(chapter|accuracy|stability)\.md|docs\/bench\/README\.md|docs\/bench\/(results|sizes)\.json|docs\/bench\/[\w-]+\.svg/.source +
+            '|' +
+            /docs\/demo\/screenshot\.png/.source +
+            ')$',
+        ),
       );
     }
     for (const need of ['LICENSE', 'CHANGELOG.md', 'README.md']) expect(packed, need).toContain(need);
@@ -167,7 +176,8 @@ describe('the installed package', () => {
         "const { cross } = require('raymath/vec3');",
         'const v = new raymath.Vec3(1, 0, 0);',
         'const c = cross(new Float32Array(3), v, [0, 1, 0]);',
-        'console.log(JSON.stringify({ c: Array.from(c), keys: Object.keys(raymath).length, len: raymath.vec3.length([3, 4, 0]), slice: v.slice(0, 2).constructor.name }));',
+        'console.log(JSON.stringify({ c: Array.from(c), keys: Object.keys(raymath).length, len: raymath.vec3.length([3, 4, 0]), ' +
+          'slice: v.slice(0, 2).constructor.name }));',
       ].join('\n'),
     );
     const out = JSON.parse(mustRun('node', ['cjs.cjs'], consumer)) as { c: number[]; keys: number; len: number; slice: string };
@@ -213,7 +223,8 @@ describe('the installed package', () => {
     expect(readSizes()).toEqual(got);
   }, 120_000);
 
-  it('bundles every export of every subpath alone: a class ships itself, an export that constructs a class ships it, any other export ships no class', async () => {
+  it('bundles every export of every subpath alone: a class ships itself, an export that constructs a class ships it, ' +
+    'any other export ships no class', async () => {
     await sizes();
     const functions = (measured as SizeFile).functions;
     const modules = readModules().modules;

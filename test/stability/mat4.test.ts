@@ -58,7 +58,8 @@ describe('invert against the condition number', () => {
       if (kappa >= 1e8) expect(nulls).toBeGreaterThan(0.75 * n);
       rows.push(`κ=${kappa}: worst residual ${resid.value.toExponential(2)}, nulls ${nulls}/${n}, gl-matrix residual ${glResid.value.toExponential(2)}`);
       report({
-        module: 'mat4', fn: 'invert', inputs: `150 matrices U·diag·Vᵀ with κ₂ = ${kappa.toExponential(0)}, float32`, metric: 'max |M·M⁻¹ − I| (non-null results)', worst: resid.value, samples: resid.count,
+        module: 'mat4', fn: 'invert', inputs: `150 matrices U·diag·Vᵀ with κ₂ = ${kappa.toExponential(0)}, float32`,
+          metric: 'max |M·M⁻¹ − I| (non-null results)', worst: resid.value, samples: resid.count,
         peer: { name: GL_MATRIX, worst: glResid.value, note: 'never null' }, note: `${nulls}/${n} null`,
       });
     }
@@ -216,7 +217,8 @@ describe('decompose under extreme and negative scale', () => {
     }
     worst.expectAtMost(1e-6, 'decompose rotation');
     expect(glWorst.value).toBeGreaterThan(0.5);
-    report({ module: 'mat4', fn: 'decompose', inputs: '8000 R·S, |s| 1e-4..1e4, all 8 sign patterns', metric: 'max |R(q) − R·D|', worst: worst.value, samples: worst.count, bound: 1e-6, peer: { name: GL_MATRIX, worst: glWorst.value, note: 'worst | |q| − 1 | of getRotation, positive scales only' } });
+    report({ module: 'mat4', fn: 'decompose', inputs: '8000 R·S, |s| 1e-4..1e4, all 8 sign patterns', metric: 'max |R(q) − R·D|', worst: worst.value,
+      samples: worst.count, bound: 1e-6, peer: { name: GL_MATRIX, worst: glWorst.value, note: 'worst | |q| − 1 | of getRotation, positive scales only' } });
   });
 });
 
@@ -250,7 +252,8 @@ describe('lookAt with up (nearly) parallel to the view', () => {
     ortho.expectAtMost(2.5e-7, 'lookAt orthonormality');
     fwd.expectAtMost(1.2e-7, 'lookAt forward row');
     expect(glOrtho.value).toBeGreaterThan(0.5);
-    report({ module: 'mat4', fn: 'lookAt', inputs: '4000 views with up at 0, 1e-8, 1e-7, 1e-6 rad from ±view', metric: 'max |RᵀR − I|', worst: ortho.value, samples: ortho.count, bound: 2.5e-7, peer: { name: GL_MATRIX, worst: glOrtho.value, note: 'zero rows when up is exactly parallel' } });
+    report({ module: 'mat4', fn: 'lookAt', inputs: '4000 views with up at 0, 1e-8, 1e-7, 1e-6 rad from ±view', metric: 'max |RᵀR − I|', worst: ortho.value,
+      samples: ortho.count, bound: 2.5e-7, peer: { name: GL_MATRIX, worst: glOrtho.value, note: 'zero rows when up is exactly parallel' } });
   });
 
   it('an up vector tilted well above the threshold (1e-5 rad) is honoured: right ⊥ up', () => {
@@ -296,7 +299,8 @@ describe('Euler extraction near gimbal lock', () => {
         }
       }
       ours.expectAtMost(3e-7, `getEuler round trip at δ = ${delta}`);
-      report({ module: 'mat4', fn: 'getEuler', inputs: `3000 rotations, middle angle ±(π/2 − ${delta}), all orders`, metric: 'max |fromEuler(getEuler(M)) − M|', worst: ours.value, samples: ours.count, bound: 3e-7, peer: { name: 'textbook atan2/asin (zyx)', worst: naive.value } });
+      report({ module: 'mat4', fn: 'getEuler', inputs: `3000 rotations, middle angle ±(π/2 − ${delta}), all orders`, metric: 'max |fromEuler(getEuler(M)) − M|',
+        worst: ours.value, samples: ours.count, bound: 3e-7, peer: { name: 'textbook atan2/asin (zyx)', worst: naive.value } });
       if (delta === 1e-4) expect(naive.value).toBeGreaterThan(10 * ours.value);
     }
   });

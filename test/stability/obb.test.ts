@@ -104,7 +104,8 @@ describe('OBB–OBB separating axes on nearly parallel float32 axes', () => {
       rates.push(`1e${lo}…1e${hi} rad: ${((100 * t.falseSeparated) / pairs.length).toFixed(2)} %`);
     }
     expect(counts[0]).toBeGreaterThan(counts[3]);
-    report({ module: 'obb', fn: 'intersects', inputs: 'overlapping float32 beams by the angle between them', metric: 'three.js false "separated" rate per angle decade', worst: 0, samples: 4000, note: rates.join('; ') });
+    report({ module: 'obb', fn: 'intersects', inputs: 'overlapping float32 beams by the angle between them',
+      metric: 'three.js false "separated" rate per angle decade', worst: 0, samples: 4000, note: rates.join('; ') });
   });
 
   it('alternative fixes: measured false results on beams and on 2·10^4 nearly parallel pairs (1e-9…1e-2 rad, near contact)', () => {
@@ -117,7 +118,8 @@ describe('OBB–OBB separating axes on nearly parallel float32 axes', () => {
         module: 'obb', fn: 'intersects', inputs: `robustness variants: ${name}`,
         metric: 'wrong answers on 10^4 beams; largest |separation| / pair scale of a wrong answer on 2·10^4 nearly parallel pairs',
         worst: t.worst, samples: near.length + overlapping.length + separated.length,
-        note: `beams wrong ${beams}; nearly parallel: ${t.falseSeparated} false separated, ${t.falseOverlap} false overlap, ${t.outsideMargin} outside the 1e-7 margin`,
+        note: `beams wrong ${beams}; nearly parallel: ${t.falseSeparated} false separated, ${t.falseOverlap} false ` +
+          `overlap, ${t.outsideMargin} outside the 1e-7 margin`,
       });
     }
     const mine = rows[methods[0][0]];
@@ -147,17 +149,20 @@ describe('OBB transforms: the centre and the box orientation', () => {
     for (let i = 0; i < n; i++) {
       const rot = f32(rotationAxisAngle(rng.unitVec3(), rng.range(0.3, 1.2)));
       const b: Box = { center: rng.vec3(-3, 3), halfExtents: Float32Array.of(rng.range(0.5, 2), rng.range(0.5, 2), rng.range(0.5, 2)), rotation: rot };
-      const m = new THREE.Matrix4().compose(new THREE.Vector3(1, 2, 3), new THREE.Quaternion().setFromAxisAngle(new THREE.Vector3(0, 0, 1), rng.range(0, 3)), new THREE.Vector3(rng.range(0.3, 3), rng.range(0.3, 3), rng.range(0.3, 3)));
+      const m = new THREE.Matrix4().compose(new THREE.Vector3(1, 2, 3), new THREE.Quaternion().setFromAxisAngle(new THREE.Vector3(0, 0, 1), rng.range(0, 3)),
+        new THREE.Vector3(rng.range(0.3, 3), rng.range(0.3, 3), rng.range(0.3, 3)));
       const me = m.elements as number[];
       const t = new ThreeOBB(new THREE.Vector3(...b.center), new THREE.Vector3(...b.halfExtents), new THREE.Matrix3().fromArray(Array.from(rot)));
       t.applyMatrix4(m);
-      const tb: Box = { center: f32([t.center.x, t.center.y, t.center.z]), halfExtents: f32([t.halfSize.x, t.halfSize.y, t.halfSize.z]), rotation: f32(t.rotation.elements) };
+      const tb: Box = { center: f32([t.center.x, t.center.y, t.center.z]), halfExtents: f32([t.halfSize.x, t.halfSize.y, t.halfSize.z]),
+        rotation: f32(t.rotation.elements) };
       const mine = obb.transform({ center: new Float32Array(3), halfExtents: new Float32Array(3), rotation: new Float32Array(9) }, b, me);
       const e = b.halfExtents;
       let tOut = 0, mOut = 0;
       for (let k = 0; k < 8; k++) {
         const q = fromBoxFrame(b, [k & 1 ? e[0] : -e[0], k & 2 ? e[1] : -e[1], k & 4 ? e[2] : -e[2]]);
-        const p = [me[0] * q[0] + me[4] * q[1] + me[8] * q[2] + me[12], me[1] * q[0] + me[5] * q[1] + me[9] * q[2] + me[13], me[2] * q[0] + me[6] * q[1] + me[10] * q[2] + me[14]];
+        const p = [me[0] * q[0] + me[4] * q[1] + me[8] * q[2] + me[12], me[1] * q[0] + me[5] * q[1] + me[9] * q[2] + me[13],
+          me[2] * q[0] + me[6] * q[1] + me[10] * q[2] + me[14]];
         tOut = Math.max(tOut, boxExcess(tb, p));
         mOut = Math.max(mOut, boxExcess(mine, p));
       }
@@ -166,6 +171,8 @@ describe('OBB transforms: the centre and the box orientation', () => {
     }
     expect(mineOutside).toBe(0);
     expect(threeOutside).toBeGreaterThan(n / 2);
-    report({ module: 'obb', fn: 'transform', inputs: `${n} rotated boxes, rotation + non-uniform scale + translation`, metric: 'boxes that miss a mapped corner', worst: mineOutside, samples: n, bound: 0, peer: { name: 'three.js r187 OBB.applyMatrix4', worst: threeOutside } });
+    report({ module: 'obb', fn: 'transform', inputs: `${n} rotated boxes, rotation + non-uniform scale + translation`,
+      metric: 'boxes that miss a mapped corner', worst: mineOutside, samples: n, bound: 0,
+      peer: { name: 'three.js r187 OBB.applyMatrix4', worst: threeOutside } });
   });
 });

@@ -44,16 +44,21 @@ describe('slerp at every angle (float32 storage)', () => {
         peer.add(Math.abs(O.rotationAngleFast(a, gl) - t * theta), [a, b, t]);
       }
       bin.expectAtMost(5e-7, `slerp angle error, θ in 1e${decade}`);
-      report({ module: 'quat', fn: 'slerp', inputs: `θ in [1e${decade}, 1e${decade + 1}) (π at the top), random axes and t, ± hemisphere`, metric: '|angle(a, slerp) − t·θ| (rad)', worst: bin.value, samples: bin.count, bound: 5e-7 });
+      report({ module: 'quat', fn: 'slerp', inputs: `θ in [1e${decade}, 1e${decade + 1}) (π at the top), random axes and t, ± hemisphere`,
+        metric: '|angle(a, slerp) − t·θ| (rad)', worst: bin.value, samples: bin.count, bound: 5e-7 });
     }
     all.expectAtMost(5e-7, 'slerp angle error');
     ref.expectAtMost(5e-7, 'slerp vs textbook formula in double');
     arc.expectAtMost(3e-7, 'slerp distance from the great circle through a and b');
     len.expectAtMost(3, 'slerp | |q| − 1 | (ulps of 1)');
-    report({ module: 'quat', fn: 'slerp', inputs: '16 000 pairs, θ 1e-7..π log-spaced', metric: '|angle(a, slerp) − t·θ| (rad)', worst: all.value, samples: all.count, bound: 5e-7, peer: { name: 'gl-matrix slerp', worst: peer.value } });
-    report({ module: 'quat', fn: 'slerp', inputs: '16 000 pairs, θ 1e-7..π log-spaced', metric: 'rotation angle to the double textbook slerp (rad)', worst: ref.value, samples: ref.count, bound: 5e-7 });
-    report({ module: 'quat', fn: 'slerp', inputs: '16 000 pairs, θ 1e-7..π log-spaced', metric: 'relative distance from the great circle', worst: arc.value, samples: arc.count, bound: 3e-7 });
-    report({ module: 'quat', fn: 'slerp', inputs: '16 000 pairs, θ 1e-7..π log-spaced', metric: '| |q| − 1 | in float32 ulps of 1', worst: len.value, samples: len.count, bound: 3 });
+    report({ module: 'quat', fn: 'slerp', inputs: '16 000 pairs, θ 1e-7..π log-spaced', metric: '|angle(a, slerp) − t·θ| (rad)', worst: all.value,
+      samples: all.count, bound: 5e-7, peer: { name: 'gl-matrix slerp', worst: peer.value } });
+    report({ module: 'quat', fn: 'slerp', inputs: '16 000 pairs, θ 1e-7..π log-spaced', metric: 'rotation angle to the double textbook slerp (rad)',
+      worst: ref.value, samples: ref.count, bound: 5e-7 });
+    report({ module: 'quat', fn: 'slerp', inputs: '16 000 pairs, θ 1e-7..π log-spaced', metric: 'relative distance from the great circle', worst: arc.value,
+      samples: arc.count, bound: 3e-7 });
+    report({ module: 'quat', fn: 'slerp', inputs: '16 000 pairs, θ 1e-7..π log-spaced', metric: '| |q| − 1 | in float32 ulps of 1', worst: len.value,
+      samples: len.count, bound: 3 });
   });
   it('slerp(q, −q, t) is q and slerp(q, q, t) is q for every t', () => {
     const rng = new Rng(202);
@@ -95,7 +100,8 @@ describe('nlerp: the fast tier and what it costs in angle', () => {
       expect(worst.value).toBeLessThan(analytic * 1.1 + 3e-7);
       expect(worst.value).toBeGreaterThan(near / 3);
       expect(worst.value).toBeLessThan(near * 3);
-      report({ module: 'quat', fn: 'nlerp', inputs: `θ = ${deg}°, t over [0, 1]`, metric: '|angle(a, nlerp) − t·θ| (rad)', worst: worst.value, samples: worst.count, note: `analytic ${analytic.toPrecision(3)} rad` });
+      report({ module: 'quat', fn: 'nlerp', inputs: `θ = ${deg}°, t over [0, 1]`, metric: '|angle(a, nlerp) − t·θ| (rad)', worst: worst.value,
+        samples: worst.count, note: `analytic ${analytic.toPrecision(3)} rad` });
     }
   });
 });
@@ -115,7 +121,8 @@ describe('angle for tiny rotations', () => {
       if (!(g > 0)) glNaNOrZero++;
     }
     worst.expectAtMost(1e-8, 'angle at 1e-7 rad');
-    report({ module: 'quat', fn: 'angle', inputs: '10^4 pairs 1e-7 rad apart', metric: 'relative error vs exact-product oracle', worst: worst.value, samples: worst.count, bound: 1e-8, peer: { name: 'gl-matrix getAngle', worst: glNaNOrZero, note: 'count of NaN or 0 results' } });
+    report({ module: 'quat', fn: 'angle', inputs: '10^4 pairs 1e-7 rad apart', metric: 'relative error vs exact-product oracle', worst: worst.value,
+      samples: worst.count, bound: 1e-8, peer: { name: 'gl-matrix getAngle', worst: glNaNOrZero, note: 'count of NaN or 0 results' } });
   });
 });
 
@@ -143,8 +150,10 @@ describe('quaternion drift over long product chains', () => {
     expectNoNaN(qn, 'renormalized q');
     expect(worstNorm).toBeLessThanOrEqual(2 * ulpF32(1));
     expect(worstRaw).toBeGreaterThan(10 * worstNorm);
-    report({ module: 'quat', fn: 'multiply', inputs: '10^5 chained products, float32, no renormalization', metric: '| |q| − 1 |', worst: worstRaw, samples: 100000, note: `after 1e3/1e4/1e5 products: ${checkpoints.map((c) => c.toExponential(2)).join(' / ')}` });
-    report({ module: 'quat', fn: 'normalize', inputs: '10^5 chained products, normalize after each', metric: '| |q| − 1 |', worst: worstNorm, samples: 100000, bound: 2 * ulpF32(1) });
+    report({ module: 'quat', fn: 'multiply', inputs: '10^5 chained products, float32, no renormalization', metric: '| |q| − 1 |', worst: worstRaw,
+      samples: 100000, note: `after 1e3/1e4/1e5 products: ${checkpoints.map((c) => c.toExponential(2)).join(' / ')}` });
+    report({ module: 'quat', fn: 'normalize', inputs: '10^5 chained products, normalize after each', metric: '| |q| − 1 |', worst: worstNorm,
+      samples: 100000, bound: 2 * ulpF32(1) });
   });
 });
 
@@ -166,8 +175,10 @@ describe('fromMat3 over 10^5 rotations', () => {
     expectNoNaN(out, 'fromMat3');
     worst.expectAtMost(3e-7, 'fromMat3 random');
     worstNear.expectAtMost(3e-7, 'fromMat3 near 180°');
-    report({ module: 'quat', fn: 'fromMat3', inputs: '5·10^4 random rotations, float32 matrix', metric: 'rotation angle error (rad)', worst: worst.value, samples: worst.count, bound: 3e-7 });
-    report({ module: 'quat', fn: 'fromMat3', inputs: '5·10^4 rotations within 1e-8..0.1 of 180° (and at 180°)', metric: 'rotation angle error (rad)', worst: worstNear.value, samples: worstNear.count, bound: 3e-7, peer: { name: 'gl-matrix fromMat3 (all 10^5)', worst: peer.value } });
+    report({ module: 'quat', fn: 'fromMat3', inputs: '5·10^4 random rotations, float32 matrix', metric: 'rotation angle error (rad)', worst: worst.value,
+      samples: worst.count, bound: 3e-7 });
+    report({ module: 'quat', fn: 'fromMat3', inputs: '5·10^4 rotations within 1e-8..0.1 of 180° (and at 180°)', metric: 'rotation angle error (rad)',
+      worst: worstNear.value, samples: worstNear.count, bound: 3e-7, peer: { name: 'gl-matrix fromMat3 (all 10^5)', worst: peer.value } });
   });
 });
 
@@ -185,7 +196,8 @@ describe('toEuler next to gimbal lock', () => {
         worst.add(O.rotationAngleFast(q, back), q);
       }
       worst.expectAtMost(1e-7, `toEuler round trip at 90° − ${delta}`);
-      report({ module: 'quat', fn: 'toEuler', inputs: `zyx, pitch ±(90° − ${delta} rad)`, metric: 'rotation angle of the round trip (rad)', worst: worst.value, samples: worst.count, bound: 1e-7 });
+      report({ module: 'quat', fn: 'toEuler', inputs: `zyx, pitch ±(90° − ${delta} rad)`, metric: 'rotation angle of the round trip (rad)', worst: worst.value,
+        samples: worst.count, bound: 1e-7 });
     }
   });
 });

@@ -34,8 +34,10 @@ describe('ray/box intersection against the exact oracle', { timeout: 30_000 }, (
     expect(nans).toBe(0);
     expect(falseMisses).toBe(0);
     worst.expectAtMost(1e-6, 'entry distance, relative');
-    report({ module: 'aabb', fn: 'intersectRay', inputs: `${N} float32 rays aimed at edges/corners/faces + random`, metric: 'exact hits reported as misses', worst: falseMisses, samples: exactHits, bound: 0, note: `${touches} exact touches (gap 0) included` });
-    report({ module: 'aabb', fn: 'intersectRay', inputs: `${N} float32 rays aimed at edges/corners/faces + random`, metric: 'entry distance relative error vs exact', worst: worst.value, samples: worst.count, bound: 1e-6 });
+    report({ module: 'aabb', fn: 'intersectRay', inputs: `${N} float32 rays aimed at edges/corners/faces + random`, metric: 'exact hits reported as misses',
+      worst: falseMisses, samples: exactHits, bound: 0, note: `${touches} exact touches (gap 0) included` });
+    report({ module: 'aabb', fn: 'intersectRay', inputs: `${N} float32 rays aimed at edges/corners/faces + random`,
+      metric: 'entry distance relative error vs exact', worst: worst.value, samples: worst.count, bound: 1e-6 });
   });
 
   it('reports clear misses as misses: every false hit is within 1e-12 relative of touching', () => {
@@ -51,7 +53,8 @@ describe('ray/box intersection against the exact oracle', { timeout: 30_000 }, (
     }
     expect(misses).toBeGreaterThan(N / 10);
     expect(worstGap).toBeLessThanOrEqual(1e-12);
-    report({ module: 'aabb', fn: 'intersectRay', inputs: `${N} grazing rays: exact misses`, metric: 'false hits (all within 1e-12 relative gap)', worst: falseHits, samples: misses, note: `largest relative gap of a false hit: ${worstGap}` });
+    report({ module: 'aabb', fn: 'intersectRay', inputs: `${N} grazing rays: exact misses`, metric: 'false hits (all within 1e-12 relative gap)',
+      worst: falseHits, samples: misses, note: `largest relative gap of a false hit: ${worstGap}` });
   });
 
   it('needs the pad: the unpadded slab test misses grazing hits, the padded one none', () => {
@@ -65,7 +68,9 @@ describe('ray/box intersection against the exact oracle', { timeout: 30_000 }, (
     expect(missed[pads.length - 1]).toBe(0);
     // the local copy with RAY_FAR_PAD is the library's test
     for (let i = 0; i < 2000; i++) expect(slabTestWithPad(cases[i].box, cases[i].ray, RAY_FAR_PAD)).toBe(intersectRay(cases[i].box, cases[i].ray));
-    report({ module: 'aabb', fn: 'intersectRay', inputs: `${N} grazing rays, slab test without the far pad`, metric: 'exact hits reported as misses', worst: missed[0], samples: exactHits, note: `rate ${(missed[0] / exactHits * 100).toFixed(3)} %; pad 1+2^-52: ${missed[1]}, 1+2·2^-52: ${missed[2]}, 1+2γ(3) (used): ${missed[3]}` });
+    report({ module: 'aabb', fn: 'intersectRay', inputs: `${N} grazing rays, slab test without the far pad`, metric: 'exact hits reported as misses',
+      worst: missed[0], samples: exactHits,
+      note: `rate ${(missed[0] / exactHits * 100).toFixed(3)} %; pad 1+2^-52: ${missed[1]}, 1+2·2^-52: ${missed[2]}, 1+2γ(3) (used): ${missed[3]}` });
   });
 
   it("three.js Ray.intersectsBox misses grazing hits that raymath finds (documented difference)", () => {
@@ -83,7 +88,9 @@ describe('ray/box intersection against the exact oracle', { timeout: 30_000 }, (
     }
     expect(threeMisses).toBeGreaterThan(0);
     expect(ours).toBe(0);
-    report({ module: 'aabb', fn: 'intersectRay', inputs: `${N} grazing rays (edges/corners/faces + random)`, metric: 'exact hits reported as misses', worst: ours, samples: exactHits, bound: 0, peer: { name: `${THREE_JS} Ray.intersectsBox`, worst: threeMisses, note: `miss rate ${(threeMisses / exactHits * 100).toFixed(3)} % of exact hits` } });
+    report({ module: 'aabb', fn: 'intersectRay', inputs: `${N} grazing rays (edges/corners/faces + random)`, metric: 'exact hits reported as misses',
+      worst: ours, samples: exactHits, bound: 0,
+      peer: { name: `${THREE_JS} Ray.intersectsBox`, worst: threeMisses, note: `miss rate ${(threeMisses / exactHits * 100).toFixed(3)} % of exact hits` } });
   });
 
   it('intersectRayInverse with the reciprocal stored as float32 is no longer conservative (why it takes doubles)', () => {
@@ -103,7 +110,9 @@ describe('ray/box intersection against the exact oracle', { timeout: 30_000 }, (
     inverseDirection(f32, cases[0].ray);
     // a float32 reciprocal is off by up to 2^-24 relative, far beyond the 6.7e-16 pad
     expect(misses).toBeGreaterThan(0);
-    report({ module: 'aabb', fn: 'intersectRayInverse', inputs: `${N} grazing rays, 1/d stored in a Float32Array (misuse)`, metric: 'exact hits reported as misses', worst: misses, samples: hits, note: 'with 1/d in a Float64Array or number[] it equals intersectRay bit for bit (0 misses)' });
+    report({ module: 'aabb', fn: 'intersectRayInverse', inputs: `${N} grazing rays, 1/d stored in a Float32Array (misuse)`,
+      metric: 'exact hits reported as misses', worst: misses, samples: hits,
+      note: 'with 1/d in a Float64Array or number[] it equals intersectRay bit for bit (0 misses)' });
   });
 
   it('intersectRayInverse gives intersectRay bit for bit', () => {
@@ -144,12 +153,15 @@ describe('ray/box intersection at tMax', { timeout: 30_000 }, () => {
     expect(checked).toBeGreaterThan(5000);
     expect(falseMiss).toBe(0);
     expect(worstFalseHitGap).toBeLessThanOrEqual(1e-12);
-    report({ module: 'aabb', fn: 'intersectRay', inputs: `${checked} grazing hits with tMax at/around the entry distance`, metric: 'exact hits reported as misses', worst: falseMiss, samples: checked, bound: 0, note: `false hits ${falseHit}, all within ${worstFalseHitGap} relative` });
+    report({ module: 'aabb', fn: 'intersectRay', inputs: `${checked} grazing hits with tMax at/around the entry distance`,
+      metric: 'exact hits reported as misses', worst: falseMiss, samples: checked, bound: 0,
+      note: `false hits ${falseHit}, all within ${worstFalseHitGap} relative` });
   });
 
   it('a ray touching the box exactly at a double tMax is a hit (the repro of the tMax-pad defect)', () => {
     const box = { min: [3.708540678024292, 9.256471633911133, 9.88210391998291], max: [3.709995746612549, 9.307848930358887, 9.885968208312988] };
-    const ray = { origin: [3.709995746612549, 9.266667366027832, 7.165119647979736], direction: [0, -5.7220458984375e-6, 2.71779203414917], tMax: 0.9997027873597956 };
+    const ray = { origin: [3.709995746612549, 9.266667366027832, 7.165119647979736],
+      direction: [0, -5.7220458984375e-6, 2.71779203414917], tMax: 0.9997027873597956 };
     expect(exactRayBox(box, ray).hit).toBe(true);
     const t = intersectRay(box, ray);
     expect(t).toBeLessThanOrEqual(ray.tMax);
@@ -176,7 +188,8 @@ describe('ray/box intersection at tMax', { timeout: 30_000 }, () => {
     }
     expect(checked).toBeGreaterThan(10000);
     expect(missed).toBe(0);
-    report({ module: 'aabb', fn: 'intersectRay', inputs: `${checked} grazing hits with tMax = the double entry distance`, metric: 'exact hits reported as misses (intersectRay, intersectRayInverse, batch)', worst: missed, samples: checked, bound: 0 });
+    report({ module: 'aabb', fn: 'intersectRay', inputs: `${checked} grazing hits with tMax = the double entry distance`,
+      metric: 'exact hits reported as misses (intersectRay, intersectRayInverse, batch)', worst: missed, samples: checked, bound: 0 });
   });
 
   it('a negative or zero tMax: only a ray starting inside hits, at 0', () => {
@@ -226,13 +239,15 @@ describe('ray/box intersection with zero direction components and origins on fac
     }
     expect(hits).toBeGreaterThan(50);
     expect(hits).toBeLessThan(zeroCases.length);
-    report({ module: 'aabb', fn: 'intersectRay', inputs: `${zeroCases.length} rays on face planes with ±0 direction components`, metric: 'disagreements with exact oracle', worst: 0, samples: zeroCases.length, bound: 0 });
+    report({ module: 'aabb', fn: 'intersectRay', inputs: `${zeroCases.length} rays on face planes with ±0 direction components`,
+      metric: 'disagreements with exact oracle', worst: 0, samples: zeroCases.length, bound: 0 });
   });
 
   it('+0 and −0 give the same answer', () => {
     for (const c of zeroCases) {
       const flipped = c.direction.map((v) => (v === 0 ? (Object.is(v, -0) ? 0 : -0) : v));
-      expect(intersectRay(box, { origin: c.origin, direction: flipped, tMax: Infinity })).toBe(intersectRay(box, { origin: c.origin, direction: c.direction, tMax: Infinity }));
+      expect(intersectRay(box, { origin: c.origin, direction: flipped, tMax: Infinity })).toBe(intersectRay(box,
+        { origin: c.origin, direction: c.direction, tMax: Infinity }));
     }
   });
 

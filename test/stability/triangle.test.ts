@@ -30,7 +30,9 @@ describe('watertight ray–triangle: rays aimed exactly at shared edges and vert
     expect(mt.leaks).toBeGreaterThan(0);
     for (const [method, t] of totals) {
       const fn = method === WATERTIGHT ? 'intersectRay' : method === TRIANGLE_METHODS[2][0] ? 'intersectRayMollerTrumbore' : `${method} (peer)`;
-      report({ module: 'triangle', fn, inputs: `${t.decided} float32 rays crossing closed meshes at shared edges/vertices (icosphere, subdivided cube, 10^5-triangle grid at 1e5)`, metric: 'leaks (exact hit, every triangle around missed)', worst: t.leaks, samples: t.decided, bound: method === WATERTIGHT ? 0 : undefined });
+      report({ module: 'triangle', fn,
+        inputs: `${t.decided} float32 rays crossing closed meshes at shared edges/vertices (icosphere, subdivided cube, 10^5-triangle grid at 1e5)`,
+        metric: 'leaks (exact hit, every triangle around missed)', worst: t.leaks, samples: t.decided, bound: method === WATERTIGHT ? 0 : undefined });
     }
   });
 });

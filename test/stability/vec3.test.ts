@@ -74,7 +74,9 @@ describe('orthonormalBasis (Duff et al. 2017)', () => {
     }
     duff.expectAtMost(1.2e-7, 'Duff at pbrt vectors');
     expect(fris.value).toBeGreaterThan(0.2);
-    report({ module: 'vec3', fn: 'orthonormalBasis', inputs: "pbrt-v4's two bad vectors near -z", metric: 'max deviation from orthonormality (float32-stored b, c)', worst: duff.value, samples: duff.count, bound: 1.2e-7, peer: { name: 'Frisvad 2012 (double arithmetic)', worst: fris.value } });
+    report({ module: 'vec3', fn: 'orthonormalBasis', inputs: "pbrt-v4's two bad vectors near -z",
+      metric: 'max deviation from orthonormality (float32-stored b, c)', worst: duff.value, samples: duff.count, bound: 1.2e-7,
+      peer: { name: 'Frisvad 2012 (double arithmetic)', worst: fris.value } });
   });
 
   it("is orthonormal to 1.2e-7 on a disc around n = −z, where Frisvad's method fails", () => {
@@ -90,7 +92,9 @@ describe('orthonormalBasis (Duff et al. 2017)', () => {
     }
     duff.expectAtMost(1.2e-7, 'Duff near -z');
     expect(fris.value).toBeGreaterThan(0.5);
-    report({ module: 'vec3', fn: 'orthonormalBasis', inputs: '2·10^4 directions within 0.1 rad of -z (float32)', metric: 'max deviation from orthonormality (float32-stored b, c)', worst: duff.value, samples: duff.count, bound: 1.2e-7, peer: { name: 'Frisvad 2012 (double arithmetic)', worst: fris.value } });
+    report({ module: 'vec3', fn: 'orthonormalBasis', inputs: '2·10^4 directions within 0.1 rad of -z (float32)',
+      metric: 'max deviation from orthonormality (float32-stored b, c)', worst: duff.value, samples: duff.count, bound: 1.2e-7,
+      peer: { name: 'Frisvad 2012 (double arithmetic)', worst: fris.value } });
   });
 
   it('is orthonormal to 1.2e-7, right-handed and NaN-free over 10^5 random directions and the z = 0 circle', () => {
@@ -112,7 +116,8 @@ describe('orthonormalBasis (Duff et al. 2017)', () => {
       duff.add(orthonormalityError(n, b, c), n);
     }
     duff.expectAtMost(1.2e-7, 'Duff random');
-    report({ module: 'vec3', fn: 'orthonormalBasis', inputs: '10^5 random directions + z = ±0 circle (float32)', metric: 'max deviation from orthonormality (float32-stored b, c)', worst: duff.value, samples: duff.count, bound: 1.2e-7 });
+    report({ module: 'vec3', fn: 'orthonormalBasis', inputs: '10^5 random directions + z = ±0 circle (float32)',
+      metric: 'max deviation from orthonormality (float32-stored b, c)', worst: duff.value, samples: duff.count, bound: 1.2e-7 });
   });
 });
 
@@ -139,7 +144,8 @@ describe('normalize at the ends of the float32 range', () => {
     expect(float32Fails).toBeGreaterThanOrEqual(10);
     expect(Array.from(vec3.normalize(out, [1e-40, 0, 0]))).toEqual([1, 0, 0]);
     expect(Array.from(vec3.normalize(out, [3e38, 0, 0]))).toEqual([1, 0, 0]);
-    report({ module: 'vec3', fn: 'normalize', inputs: 'denormal 1e-40, 1e-30, 3e38 (float32 |a|² under/overflows)', metric: 'float32 ulps per component', worst: worst.value, samples: worst.count, bound: 1, note: `float32 arithmetic under/overflows |a|² on ${float32Fails} of ${inputs.length}` });
+    report({ module: 'vec3', fn: 'normalize', inputs: 'denormal 1e-40, 1e-30, 3e38 (float32 |a|² under/overflows)', metric: 'float32 ulps per component',
+      worst: worst.value, samples: worst.count, bound: 1, note: `float32 arithmetic under/overflows |a|² on ${float32Fails} of ${inputs.length}` });
   });
 });
 
@@ -164,7 +170,8 @@ describe('transformNormal under non-uniform, mirroring and flattening scales', (
     expect(naive.value).toBeGreaterThan(1);
     vec3.transformNormal(out, [Math.SQRT1_2, Math.SQRT1_2, 0], m);
     expect(ulpErrorOfMagnitude(out, [1 / Math.sqrt(17), 4 / Math.sqrt(17), 0])).toBeLessThanOrEqual(0.5);
-    report({ module: 'vec3', fn: 'transformNormal', inputs: 'scale (4,1,1), 10^4 unit normals', metric: "float32 ulps of the result's magnitude", worst: worst.value, samples: worst.count, bound: 1, peer: { name: 'normal transformed as a vector', worst: naive.value, note: 'radians' } });
+    report({ module: 'vec3', fn: 'transformNormal', inputs: 'scale (4,1,1), 10^4 unit normals', metric: "float32 ulps of the result's magnitude",
+      worst: worst.value, samples: worst.count, bound: 1, peer: { name: 'normal transformed as a vector', worst: naive.value, note: 'radians' } });
   });
 
   it('mirror scales keep outward normals outward (same direction as the inverse transpose)', () => {
@@ -185,7 +192,8 @@ describe('transformNormal under non-uniform, mirroring and flattening scales', (
     worst.expectAtMost(1, 'mirror scales');
     expect(plain(vec3.transformNormal(out, [1, 0, 0], scaling(-1, 1, 1)))).toEqual([-1, 0, 0]);
     expect(plain(vec3.transformNormal(out, [0, 1, 0], scaling(-1, 1, 1)))).toEqual([0, 1, 0]);
-    report({ module: 'vec3', fn: 'transformNormal', inputs: 'mirror scales (-1,1,1) … (-2,0.5,3), 10^4 normals', metric: "float32 ulps of the result's magnitude", worst: worst.value, samples: worst.count, bound: 1 });
+    report({ module: 'vec3', fn: 'transformNormal', inputs: 'mirror scales (-1,1,1) … (-2,0.5,3), 10^4 normals',
+      metric: "float32 ulps of the result's magnitude", worst: worst.value, samples: worst.count, bound: 1 });
   });
 
   it('scale (0, 1, 1) flattens: x normals go to ±x, the rest to 0, never NaN', () => {
@@ -212,7 +220,9 @@ describe('transformNormal under non-uniform, mirroring and flattening scales', (
     }
     dev.expectAtMost(1e-6, 'rank-2 projection');
     expect(plain(vec3.transformNormal(out, [1, 0, 0], mat4FromRows3([[1, 2, 3], [2, 4, 6], [0, 0, 0]])))).toEqual([0, 0, 0]);
-    report({ module: 'vec3', fn: 'transformNormal', inputs: 'flattening scale (0,1,1) and a rank-2 projection', metric: 'deviation of |n·u| from 1 (rank-2 case)', worst: dev.value, samples: dev.count, bound: 1e-6, note: 'scale (0,1,1) gives exactly ±x; the inverse transpose is undefined (gl-matrix returns null)' });
+    report({ module: 'vec3', fn: 'transformNormal', inputs: 'flattening scale (0,1,1) and a rank-2 projection',
+      metric: 'deviation of |n·u| from 1 (rank-2 case)', worst: dev.value, samples: dev.count, bound: 1e-6,
+      note: 'scale (0,1,1) gives exactly ±x; the inverse transpose is undefined (gl-matrix returns null)' });
   });
 });
 
@@ -251,7 +261,9 @@ describe("triangleNormal on Catto's troublesome triangle", () => {
     ulps.expectAtMost(0.5, 'Catto sliver (ulps)');
     rad.expectAtMost(1e-7, 'Catto sliver (radians)');
     expect(f32rad.value).toBeGreaterThan(1e-5);
-    report({ module: 'vec3', fn: 'triangleNormal', inputs: "Catto's troublesome triangle, 3 vertex orders", metric: 'angular error (radians)', worst: rad.value, samples: rad.count, bound: 1e-7, peer: { name: 'float32 arithmetic (chapter formula)', worst: f32rad.value }, note: `${ulps.value.toPrecision(3)} float32 ulps of magnitude` });
+    report({ module: 'vec3', fn: 'triangleNormal', inputs: "Catto's troublesome triangle, 3 vertex orders", metric: 'angular error (radians)', worst: rad.value,
+      samples: rad.count, bound: 1e-7, peer: { name: 'float32 arithmetic (chapter formula)', worst: f32rad.value },
+      note: `${ulps.value.toPrecision(3)} float32 ulps of magnitude` });
   });
 
   it('stays correct for long slivers far from the origin (1e3 offsets, 1e-3 widths)', () => {
@@ -274,7 +286,9 @@ describe("triangleNormal on Catto's troublesome triangle", () => {
     }
     worst.expectAtMost(1, 'far slivers');
     expect(f32w.value).toBeGreaterThan(1e-3);
-    report({ module: 'vec3', fn: 'triangleNormal', inputs: '10^4 slivers: length 1..100, width 1e-3..1e-1, offset ≤ 1000', metric: "float32 ulps of the result's magnitude", worst: worst.value, samples: worst.count, bound: 1, peer: { name: 'float32 arithmetic (chapter formula)', worst: f32w.value, note: 'radians' } });
+    report({ module: 'vec3', fn: 'triangleNormal', inputs: '10^4 slivers: length 1..100, width 1e-3..1e-1, offset ≤ 1000',
+      metric: "float32 ulps of the result's magnitude", worst: worst.value, samples: worst.count, bound: 1,
+      peer: { name: 'float32 arithmetic (chapter formula)', worst: f32w.value, note: 'radians' } });
   });
 });
 
@@ -298,7 +312,9 @@ describe('angle near 0 and π', () => {
     expect(acosRel.value).toBeGreaterThanOrEqual(1);
     expect(vec3.angle([1, 2, 3], [2, 4, 6])).toBe(0);
     expect(vec3.angle([1, 2, 3], [-2, -4, -6])).toBe(Math.PI);
-    report({ module: 'vec3', fn: 'angle', inputs: 'angles 2^-7 … 2^-100 rad and π minus them', metric: 'relative error near 0 (radians)', worst: rel.value, samples: rel.count, bound: 1e-15, peer: { name: 'acos(a·b / |a||b|)', worst: acosRel.value }, note: `absolute error near π: ${relPi.value.toPrecision(3)} rad` });
+    report({ module: 'vec3', fn: 'angle', inputs: 'angles 2^-7 … 2^-100 rad and π minus them', metric: 'relative error near 0 (radians)', worst: rel.value,
+      samples: rel.count, bound: 1e-15, peer: { name: 'acos(a·b / |a||b|)', worst: acosRel.value },
+      note: `absolute error near π: ${relPi.value.toPrecision(3)} rad` });
   });
 
   it('matches the exact-product reference on near-parallel and near-antiparallel float32 pairs', () => {
@@ -310,7 +326,8 @@ describe('angle near 0 and π', () => {
       worst.add(want < 1 ? (want === 0 ? (got === 0 ? 0 : Infinity) : Math.abs(got - want) / want) : Math.abs(got - want), [a, b]);
     }
     worst.expectAtMost(1e-15, 'near-parallel angle');
-    report({ module: 'vec3', fn: 'angle', inputs: '10^4 near-parallel / antiparallel float32 pairs', metric: 'relative error near 0, absolute near π (radians)', worst: worst.value, samples: worst.count, bound: 1e-15 });
+    report({ module: 'vec3', fn: 'angle', inputs: '10^4 near-parallel / antiparallel float32 pairs', metric: 'relative error near 0, absolute near π (radians)',
+      worst: worst.value, samples: worst.count, bound: 1e-15 });
   });
 });
 
