@@ -10,7 +10,9 @@
 import type { DepthConvention } from '../core/mat4.js';
 import { invert, multiply } from '../core/mat4.js';
 import { checkFloat32, checkNumbers } from '../core/validate.js';
-import { formatNumber, formatTuple, fromJSONNumber, fromJSONNumbers, inspectable, jsonObject, toJSONNumber, toJSONNumbers, type JSONNumber } from '../core/serialize.js';
+import {
+  formatNumber, formatTuple, fromJSONNumber, fromJSONNumbers, inspectable, jsonObject, toJSONNumber, toJSONNumbers, type JSONNumber,
+} from '../core/serialize.js';
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import { Vec3, divideByW } from '../core/vec3.js';
 
