@@ -17,10 +17,10 @@
  * scene's extent seen from the origin, plus the origin's size). A triangle that
  * `triangle.intersectRay` hits has a point within that rounding of the ray, at a `t` within it of
  * the reported one, so its grown box meets the ray segment `[−slack, tBest + slack]` and it is never
- * pruned; behind the origin the segment also covers the window in which the triangle test rounds a
- * negative `t` to 0. Leaves call `triangle.intersectRay` itself and keep the smallest `t`, ties to
- * the lowest index. Rays outside the conditions of that argument (a NaN, a zero, tiny or huge
- * direction, `tMax` below 0) take the linear loop, which is the definition of the answer.
+ * pruned (a hit's exact `t` is ≥ 0, so the slack is all the walk needs behind the origin). Leaves
+ * call `triangle.intersectRay` itself and keep the smallest `t`, ties to the lowest index. Rays
+ * outside the conditions of that argument (a NaN, a zero, tiny or huge direction, `tMax` below 0)
+ * take the linear loop, which is the definition of the answer.
  *
  * Culling: a node outside a plane by twice `frustum.intersectsAABB`'s pad has every box inside it
  * outside by the single pad (the p-vertex products and sums are monotone in the corner, rounding
@@ -61,7 +61,6 @@ const MARGIN = 2 ** -36;
 const MARGIN_FLOOR = 1e-300;
 // Beyond these direction sizes the triangle test's shear is no longer within a few ulps: linear loop.
 const D_SMALL = 2 ** -500, D_LARGE = 2 ** 500;
-const NEAR_MARGIN = 2 ** -40;
 
 // --- Outward rounding to float32 -------------------------------------------------------------
 
@@ -596,7 +595,7 @@ const BARY = /*@__PURE__*/ new Float64Array(3);
 
 // Per query: the grown-box origins (near and far plane per axis), 1/d and the t slack in RC, the
 // near and far plane offsets in RO (typed arrays: a double in a module variable is boxed on write).
-const RC = /*@__PURE__*/ new Float64Array(11);
+const RC = /*@__PURE__*/ new Float64Array(10);
 const RO = /*@__PURE__*/ new Int32Array(6);
 
 /**
@@ -624,10 +623,6 @@ function setupRay(f: Float32Array, ray: RayLike): boolean {
   if (!(pad < Infinity) || !(ray.tMax >= 0)) return false;
   const ix = 1 / dx, iy = 1 / dy, iz = 1 / dz;
   RC[0] = ix; RC[1] = iy; RC[2] = iz; RC[3] = pad / dm;
-  // behind the origin, also the window in which the triangle test rounds a negative t to 0: its
-  // error bound grows like 1/|d|², so a short direction widens the walk behind the origin rather
-  // than miss a hit (test/accel/bvh.test.ts: origins on triangles, directions scaled down)
-  RC[10] = pad / dm + ((s + m) * NEAR_MARGIN) / (dm * dm);
   // near plane of a grown box: min − pad (d ≥ 0) or max + pad; far plane the other
   if (ix >= 0) { RO[0] = 0; RO[3] = 3; RC[4] = ox + pad; RC[7] = ox - pad; } else { RO[0] = 3; RO[3] = 0; RC[4] = ox - pad; RC[7] = ox + pad; }
   if (iy >= 0) { RO[1] = 1; RO[4] = 4; RC[5] = oy + pad; RC[8] = oy - pad; } else { RO[1] = 4; RO[4] = 1; RC[5] = oy - pad; RC[8] = oy + pad; }
@@ -638,7 +633,7 @@ function setupRay(f: Float32Array, ray: RayLike): boolean {
 /** Entry distance of the ray into node `o`'s grown box within [−slack, tLim], or Infinity. */
 function enter(f: Float32Array, o: number, tLim: number): number {
   const ix = RC[0], iy = RC[1], iz = RC[2];
-  let t0 = -RC[10], t1 = tLim;
+  let t0 = -RC[3], t1 = tLim;
   let tn = (f[o + RO[0]] - RC[4]) * ix, tf = (f[o + RO[3]] - RC[7]) * ix;
   // a NaN (0 · ∞: origin on a plane of a zero direction component) leaves the slab unbounded
   t0 = tn > t0 ? tn : t0;
@@ -725,7 +720,7 @@ export function intersectRay(outHit: NumArray, tree: MeshBVH, ray: RayLike): num
   if (!setupRay(f, ray)) return linear(outHit, tree, ray);
   const u = tree.nodeInfo, order = tree.order, P = tree.positions, I = tree.indices, tMax = ray.tMax;
   // the slab constants of setupRay as locals (the node test below is enter(), written out)
-  const nx = RO[0], ny = RO[1], nz = RO[2], fx = RO[3], fy = RO[4], fz = RO[5], ix = RC[0], iy = RC[1], iz = RC[2], slack = RC[3], behind = -RC[10];
+  const nx = RO[0], ny = RO[1], nz = RO[2], fx = RO[3], fy = RO[4], fz = RO[5], ix = RC[0], iy = RC[1], iz = RC[2], slack = RC[3], behind = -slack;
   const ox0 = RC[4], oy0 = RC[5], oz0 = RC[6], ox1 = RC[7], oy1 = RC[8], oz1 = RC[9];
   const base = reserve(tree.depth + 2), S = STACK, ST = STACK_T;
   let sp = base, tLim = tMax + slack;

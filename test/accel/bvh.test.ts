@@ -5,8 +5,12 @@ import * as tri from '../../src/geometry/triangle.js';
 import * as frustum from '../../src/geometry/frustum.js';
 import * as mat4 from '../../src/core/mat4.js';
 import { Rng } from '../../oracle/rng.js';
-import { icosphere, farGrid, aimedRays, subdividedCube } from '../../oracle/triangle.js';
+import { icosphere, farGrid, aimedRays, subdividedCube, exactLineTriangle } from '../../oracle/triangle.js';
 import type { Mesh } from '../../oracle/normals.js';
+
+// RAYMATH_BVH_SEED=k reruns every random test of this file on other rays (0 by default).
+const SEED = Number(process.env.RAYMATH_BVH_SEED ?? 0);
+const seeded = (n: number): Rng => new Rng(n + 1000 * SEED);
 
 interface R { origin: ArrayLike<number>; direction: ArrayLike<number>; tMax: number }
 
@@ -56,7 +60,7 @@ function meshes(): { name: string; mesh: Mesh; dist: number }[] {
 
 describe('bvh.intersectRay', { timeout: 120_000 }, () => {
   it('equals batch.intersectRayTriangles bit for bit: random rays, from inside and outside, finite tMax, every strategy', () => {
-    const rng = new Rng(19);
+    const rng = seeded(19);
     let hits = 0;
     for (const { mesh } of meshes()) {
       const rays = randomRays(rng, mesh, 400);
@@ -112,7 +116,7 @@ describe('bvh.intersectRay', { timeout: 120_000 }, () => {
       dup.set([I[3 * t + 2], I[3 * t], I[3 * t + 1]], 3 * (2 * k + t));
     }
     const mesh = { positions: m.positions, indices: dup };
-    const rng = new Rng(4);
+    const rng = seeded(4);
     const rays = [...randomRays(rng, mesh, 300), ...aimedRays(m, 200, 9, 0.7)];
     for (const opts of STRATEGIES) {
       const tree = bvh.fromTriangles(mesh.positions, mesh.indices, opts);
@@ -121,7 +125,7 @@ describe('bvh.intersectRay', { timeout: 120_000 }, () => {
   });
 
   it('grazing rays (in and near the planes of a grid), axis-parallel rays with zero direction components, tMax = 0, negative and NaN inputs', () => {
-    const rng = new Rng(8);
+    const rng = seeded(8);
     const g = farGrid(20, 20, [0, 0, 0], 0.37);
     const cube = subdividedCube(6);
     for (const mesh of [g, cube]) {
@@ -166,29 +170,41 @@ describe('bvh.intersectRay', { timeout: 120_000 }, () => {
     }
   });
 
-  it('origins on triangles with directions in and near their planes, scaled from 1 to 1e-30: equal to the linear kernel (its t rounded to 0 included)', () => {
-    const rng = new Rng(99);
-    let zeros = 0;
+  it('origins on triangles (vertices and inner points) with directions in and near their planes, scaled from 1 to 1e-30: equal to the linear kernel, t = 0 exactly where the origin is on the hit triangle\'s plane', () => {
+    const rng = seeded(99);
+    // hits whose exact t is 0 (the origin on the hit triangle's plane: vertices always, inner
+    // points when the rounding keeps them there) and hits reported at t = 0 with an exact t > 0
+    let onPlane = 0, clamped = 0, hits = 0;
     for (const m of [icosphere(2), farGrid(12, 12), icosphere(2, 1, [1e5, 2e4, -3e4])]) {
       const trees = [bvh.fromTriangles(m.positions, m.indices), bvh.fromTriangles(m.positions, m.indices, { strategy: 'center', maxLeafSize: 1 })];
       const P = m.positions, I = m.indices, n = I.length / 3;
+      const vertex = (t: number, k: number) => P.subarray(3 * I[3 * t + k], 3 * I[3 * t + k] + 3);
       for (const scale of [1, 1e-6, 1e-9, 1e-12, 1e-20, 1e-30, 1e9]) {
         for (let q = 0; q < 300; q++) {
           const t = rng.int(n), v = [0, 1, 2].map((k) => 3 * I[3 * t + k]);
           const w = [rng.next(), rng.next(), rng.next()], sw = w[0] + w[1] + w[2];
-          const o = Float32Array.from([0, 1, 2].map((k) => (w[0] * P[v[0] + k] + w[1] * P[v[1] + k] + w[2] * P[v[2] + k]) / sw));
+          // every other ray starts exactly at a vertex of the triangle
+          const o = q % 2 === 1 ? Float32Array.from(vertex(t, q % 3)) : Float32Array.from([0, 1, 2].map((k) => (w[0] * P[v[0] + k] + w[1] * P[v[1] + k] + w[2] * P[v[2] + k]) / sw));
           const e1 = [0, 1, 2].map((k) => P[v[1] + k] - P[v[0] + k]), e2 = [0, 1, 2].map((k) => P[v[2] + k] - P[v[0] + k]);
           const nrm = [e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]], dn = Math.hypot(nrm[0], nrm[1], nrm[2]);
           const u = rng.unitVec3(), eps = 10 ** -rng.range(0, 9) * (rng.next() < 0.5 ? -1 : 1);
           const d = q % 3 === 0 ? Array.from(u) : [0, 1, 2].map((k) => e1[k] * u[0] + e2[k] * u[1] + (eps * nrm[k]) / dn);
           const r = { origin: o, direction: Float32Array.from(d.map((x) => x * scale)), tMax: q % 5 === 0 ? 0 : Infinity };
           const want = linear(r, m);
-          if (want[1] === 0) zeros++;
           for (const tree of trees) expect(viaTree(r, tree)).toEqual(want);
+          if (want[0] < 0) continue;
+          hits++;
+          const exactT = exactLineTriangle(r.origin, r.direction, vertex(want[0], 0), vertex(want[0], 1), vertex(want[0], 2)).t;
+          expect(exactT).not.toBe(null);
+          const zero = exactT !== null && exactT.num === 0n;
+          // the triangle rule: an exact t of 0 is reported as 0, and only a t at 0 can be clamped to 0
+          if (zero) { expect(want[1]).toBe(0); onPlane++; } else if (want[1] === 0) clamped++;
         }
       }
     }
-    expect(zeros).toBeGreaterThan(500);
+    expect(hits).toBeGreaterThan(3000);
+    expect(onPlane).toBeGreaterThan(1500);
+    expect(clamped).toBeLessThan(onPlane);
   });
 
   it('indices omitted means consecutive vertex triples; an empty mesh misses', () => {
@@ -197,7 +213,7 @@ describe('bvh.intersectRay', { timeout: 120_000 }, () => {
     for (let i = 0; i < m.indices.length; i++) flat.set(m.positions.subarray(3 * m.indices[i], 3 * m.indices[i] + 3), 3 * i);
     const tree = bvh.fromTriangles(flat);
     expect(tree.indices).toBe(null);
-    const rng = new Rng(5);
+    const rng = seeded(5);
     for (const r of randomRays(rng, m, 200)) expect(viaTree(r, tree)).toEqual(linear(r, m));
     const empty = bvh.fromTriangles(new Float32Array(0));
     const hit = Float64Array.of(7, 7, 7, 7, 7);
@@ -212,7 +228,7 @@ describe('bvh build', () => {
     const m = icosphere(3);
     const P = m.positions.slice(), I = m.indices.slice();
     const tree = bvh.fromTriangles(m.positions, m.indices);
-    const rng = new Rng(2);
+    const rng = seeded(2);
     for (const r of randomRays(rng, m, 50)) { bvh.intersectRay(new Float64Array(5), tree, r); bvh.intersectRayAny(tree, r); }
     bvh.closestPoint(new Float64Array(5), tree, [0.1, 0.2, 0.3]);
     bvh.refit(tree);
@@ -227,7 +243,7 @@ describe('bvh build', () => {
   });
 
   it('node bounds are float32 and contain their primitives exactly (double positions rounded outward), children inside parents', () => {
-    const rng = new Rng(3);
+    const rng = seeded(3);
     const P = new Float64Array(2997);
     for (let i = 0; i < P.length; i++) P[i] = rng.range(-1, 1) * 10 ** rng.int(6) + 1 / 3;
     for (const opts of STRATEGIES) {
@@ -281,7 +297,7 @@ describe('bvh build', () => {
     const again = bvh.fromData(structuredClone(tree)) as bvh.MeshBVH;
     expect(again).toBeInstanceOf(bvh.MeshBVH);
     expect(again.nodes).toEqual(tree.nodes);
-    const rng = new Rng(6);
+    const rng = seeded(6);
     for (const r of randomRays(rng, m, 200)) expect(viaTree(r, again)).toEqual(viaTree(r, tree));
     const boxes = randomBoxes(rng, 300);
     const bt = bvh.fromBoxes(boxes);
@@ -315,7 +331,7 @@ function viewProjection(eye: number[], target: number[], fov = 0.4): Float32Arra
 
 describe('bvh.queryRay and bvh.cullBoxes', { timeout: 60_000 }, () => {
   it('queryRay visits every box batch.intersectRayBoxes hits, with its t, in nondecreasing tEnter; visit can end the walk early', () => {
-    const rng = new Rng(12);
+    const rng = seeded(12);
     for (const opts of STRATEGIES) {
       const boxes = randomBoxes(rng, 800);
       const tree = bvh.fromBoxes(boxes, undefined, opts);
@@ -346,7 +362,7 @@ describe('bvh.queryRay and bvh.cullBoxes', { timeout: 60_000 }, () => {
   });
 
   it('cullBoxes gives the mask and count of batch.cullBoxes bit for bit (frusta of many cameras, boxes straddling planes, empty boxes)', () => {
-    const rng = new Rng(13);
+    const rng = seeded(13);
     for (const opts of STRATEGIES) {
       const boxes = randomBoxes(rng, 3000, 40);
       const tree = bvh.fromBoxes(boxes, undefined, opts);
@@ -370,7 +386,7 @@ describe('bvh.queryRay and bvh.cullBoxes', { timeout: 60_000 }, () => {
 
 describe('bvh over empty and unbounded boxes', () => {
   it('cullBoxes and queryRay equal batch with empty boxes (aabb.create()\'s ±Infinity) and boxes reaching to infinity', () => {
-    const rng = new Rng(17);
+    const rng = seeded(17);
     const boxes = randomBoxes(rng, 1200, 40);
     for (let i = 0; i < 1200; i += 37) boxes.set([Infinity, Infinity, Infinity, -Infinity, -Infinity, -Infinity], 6 * i);
     const withInf = boxes.slice();
@@ -412,7 +428,7 @@ describe('bvh.refit and bvh.closestPoint', { timeout: 60_000 }, () => {
     bvh.refit(tree, moved);
     expect(tree.positions).toBe(moved);
     const mm = { positions: moved, indices: m.indices };
-    const rng = new Rng(21);
+    const rng = seeded(21);
     for (const r of [...randomRays(rng, mm, 300), ...aimedRays(mm, 200, 2, 0.5)]) expect(viaTree(r, tree)).toEqual(linear(r, mm));
     // boxes: refit after moving every box
     const boxes = randomBoxes(rng, 500);
@@ -426,7 +442,7 @@ describe('bvh.refit and bvh.closestPoint', { timeout: 60_000 }, () => {
   });
 
   it('closestPoint equals brute force: the minimum distance, triangle.closestPoint of that triangle, maxDistance inclusive', () => {
-    const rng = new Rng(31);
+    const rng = seeded(31);
     for (const mesh of [icosphere(3), farGrid(20, 20), subdividedCube(5, 1e-3)]) {
       const P = mesh.positions, I = mesh.indices;
       const n = I.length / 3;
