@@ -29,8 +29,8 @@
  * `queryRay` walks nodes and boxes in one heap keyed by entry distance (a node's key is at most
  * its boxes'), so boxes come out in nondecreasing `tEnter`.
  */
-import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
-import { checkCount } from '../core/scalar.js';
+import type { JSONNumber, NumArray, ReadonlyNumArray } from '../core/scalar.js';
+import { checkCount, checkFloat32, formatNumber, fromJSONNumbers, inspectable, jsonObject, toJSONNumbers } from '../core/scalar.js';
 import type { RayLike } from '../geometry/ray.js';
 import type { FrustumLike } from '../geometry/frustum.js';
 import { intersectsAABB } from '../geometry/frustum.js';
@@ -89,8 +89,97 @@ function up32(x: number): number {
 
 // --- The trees --------------------------------------------------------------------------------
 
-/** A hierarchy over the triangles of an indexed mesh ({@link fromTriangles}). */
-export class MeshBVH {
+/** The JSON form of a tree: its node boxes and links, leaf order, and the primitives it refers to. */
+export interface BVHJSON {
+  kind: 'mesh' | 'boxes';
+  count: number;
+  depth: number;
+  /** 6 numbers a node (its box). */
+  bounds: JSONNumber[];
+  /** 2 integers a node (the two uint32 words). */
+  links: number[];
+  order: number[];
+  positions?: JSONNumber[];
+  indices?: number[] | null;
+  boxes?: JSONNumber[];
+}
+
+function inspectTree(this: MeshBVH | BoxBVH): string {
+  const f = this.nodes, n = f.length / 8;
+  const what = this.kind === 'mesh' ? (this.count === 1 ? 'triangle' : 'triangles') : this.count === 1 ? 'box' : 'boxes';
+  const box = this.count === 0 ? 'empty' : `[${[0, 1, 2].map((k) => formatNumber(f[k])).join(', ')}] … [${[3, 4, 5].map((k) => formatNumber(f[k])).join(', ')}]`;
+  return `${this.kind === 'mesh' ? 'MeshBVH' : 'BoxBVH'} { ${this.count} ${what}, ${n} ${n === 1 ? 'node' : 'nodes'}, depth ${this.depth}, root: ${box} }`;
+}
+
+/** The JSON of a tree (see {@link BVHJSON}); the primitives as `toJSONNumbers` writes them, bit for bit. */
+function treeJSON(t: MeshBVH | BoxBVH): BVHJSON {
+  const f = t.nodes, u = t.nodeInfo, n = f.length / 8;
+  const bounds: JSONNumber[] = new Array(6 * n), links: number[] = new Array(2 * n);
+  for (let i = 0; i < n; i++) {
+    for (let k = 0; k < 6; k++) bounds[6 * i + k] = toJSONNumbers(f.subarray(8 * i + k, 8 * i + k + 1), 1)[0];
+    links[2 * i] = u[8 * i + 6]; links[2 * i + 1] = u[8 * i + 7];
+  }
+  const json: BVHJSON = { kind: t.kind, count: t.count, depth: t.depth, bounds, links, order: Array.from(t.order) };
+  if (t.kind === 'mesh') {
+    json.positions = toJSONNumbers(t.positions, t.positions.length);
+    json.indices = t.indices === null ? null : Array.from(t.indices);
+  } else {
+    json.boxes = toJSONNumbers(t.boxes, 6 * t.count);
+  }
+  return json;
+}
+
+/**
+ * The tree a {@link BVHJSON} describes. Checks the shape and every link (children after their
+ * parent, leaf ranges and `order` within the primitives), not the bounds: `TypeError`/`RangeError`.
+ */
+function treeFromJSON(json: unknown, kind: 'mesh' | 'boxes'): MeshBVH | BoxBVH {
+  const where = kind === 'mesh' ? 'MeshBVH.fromJSON' : 'BoxBVH.fromJSON';
+  const o = jsonObject(json, where);
+  if (o.kind !== kind) throw new RangeError(`${where}: json.kind must be '${kind}', got ${String(o.kind)}`);
+  const count = o.count, depth = o.depth;
+  if (typeof count !== 'number' || !Number.isInteger(count) || count < 0) throw new RangeError(`${where}: json.count must be a non-negative integer, got ${String(count)}`);
+  if (typeof depth !== 'number' || !Number.isInteger(depth) || depth < 0) throw new RangeError(`${where}: json.depth must be a non-negative integer, got ${String(depth)}`);
+  const links = o.links;
+  if (!Array.isArray(links) || links.length === 0 || links.length % 2 !== 0) throw new TypeError(`${where}: json.links must be an array of 2 integers a node`);
+  const n = links.length / 2;
+  const nodes = new Float32Array(8 * n), u = uintView(nodes);
+  const b = fromJSONNumbers(o.bounds, 6 * n, where, 'bounds');
+  const order = new Uint32Array(fromJSONIntegers(o.order, count, count, where, 'order'));
+  for (let i = 0; i < n; i++) {
+    for (let k = 0; k < 6; k++) nodes[8 * i + k] = b[6 * i + k];
+    const a = links[2 * i], w = links[2 * i + 1];
+    if (!Number.isInteger(a) || !Number.isInteger(w) || a < 0 || w < 0 || a > 0xffffffff || w > 0xffffffff) throw new RangeError(`${where}: json.links[${2 * i}..${2 * i + 1}] must be uint32 integers`);
+    const leaf = (w & LEAF) !== 0;
+    if (leaf ? a + (w & 0x7fffffff) > count : i + 1 >= n || a <= i + 1 || a >= n || w > 2) throw new RangeError(`${where}: json.links[${2 * i}..${2 * i + 1}] must be a leaf range within count or children after node ${i}`);
+    u[8 * i + 6] = a; u[8 * i + 7] = w;
+  }
+  if (kind === 'mesh') {
+    const P = fromJSONNumbers(o.positions, Array.isArray(o.positions) ? o.positions.length : 0, where, 'positions');
+    if (P.length % 3 !== 0) throw new RangeError(`${where}: json.positions length must be a multiple of 3, got ${P.length}`);
+    const I = o.indices === null || o.indices === undefined ? null : fromJSONIntegers(o.indices, 3 * count, P.length / 3, where, 'indices');
+    if (I === null && P.length !== 9 * count) throw new RangeError(`${where}: json.positions must hold 9 numbers a triangle without indices`);
+    return new MeshBVH(nodes, order, count, depth, Float64Array.from(P), I === null ? null : Uint32Array.from(I));
+  }
+  return new BoxBVH(nodes, order, count, depth, Float64Array.from(fromJSONNumbers(o.boxes, 6 * count, where, 'boxes')));
+}
+
+function fromJSONIntegers(json: unknown, n: number, below: number, where: string, name: string): number[] {
+  if (!Array.isArray(json)) throw new TypeError(`${where}: json.${name} must be an array of ${n} integers, got ${json === null ? 'null' : typeof json}`);
+  if (json.length !== n) throw new RangeError(`${where}: json.${name} must have ${n} entries, got ${json.length}`);
+  for (let i = 0; i < n; i++) {
+    const v = json[i];
+    if (typeof v !== 'number' || !Number.isInteger(v) || v < 0 || v >= below) throw new RangeError(`${where}: json.${name}[${i}] must be an integer in [0, ${below}), got ${String(v)}`);
+  }
+  return json as number[];
+}
+
+/**
+ * A hierarchy over the triangles of an indexed mesh ({@link fromTriangles}; the constructor takes
+ * the arrays of {@link BVHData} as they are). `clone()` copies the tree, not the mesh; `toJSON()`
+ * also writes the positions and indices it refers to, so `fromJSON` stands alone.
+ */
+export class MeshBVH extends /*@__PURE__*/ inspectable<MeshBVH>(inspectTree) {
   readonly kind = 'mesh' as const;
   /** 8 floats a node (see the module header). */
   nodes: Float32Array;
@@ -107,13 +196,26 @@ export class MeshBVH {
   /** The uint32 view of `nodes`' buffer (child and leaf words). */
   nodeInfo: Uint32Array;
   constructor(nodes: Float32Array, order: Uint32Array, count: number, depth: number, positions: ReadonlyNumArray, indices: ReadonlyNumArray | null) {
+    super();
     this.nodes = nodes; this.nodeInfo = uintView(nodes); this.order = order; this.count = count; this.depth = depth;
     this.positions = positions; this.indices = indices;
   }
+  /** An equal tree (copied nodes and order) over the same positions and indices. */
+  clone(): MeshBVH {
+    return new MeshBVH(this.nodes.slice(), this.order.slice(), this.count, this.depth, this.positions, this.indices);
+  }
+  /** The tree as JSON, bit for bit (see {@link BVHJSON}), with the positions and indices. */
+  toJSON(): BVHJSON {
+    return treeJSON(this);
+  }
+  /** The tree a {@link toJSON} result describes, over a `Float64Array` copy of its positions. */
+  static fromJSON(json: unknown): MeshBVH {
+    return treeFromJSON(json, 'mesh') as MeshBVH;
+  }
 }
 
-/** A hierarchy over packed boxes ({@link fromBoxes}). */
-export class BoxBVH {
+/** A hierarchy over packed boxes ({@link fromBoxes}); `clone`, `toJSON`, `fromJSON` as {@link MeshBVH}'s. */
+export class BoxBVH extends /*@__PURE__*/ inspectable<BoxBVH>(inspectTree) {
   readonly kind = 'boxes' as const;
   /** 8 floats a node (see the module header). */
   nodes: Float32Array;
@@ -130,8 +232,21 @@ export class BoxBVH {
   /** Some non-empty box has an infinite coordinate (culling then decides outside nodes box by box). */
   unbounded: boolean;
   constructor(nodes: Float32Array, order: Uint32Array, count: number, depth: number, boxes: ReadonlyNumArray) {
+    super();
     this.nodes = nodes; this.nodeInfo = uintView(nodes); this.order = order; this.count = count; this.depth = depth; this.boxes = boxes;
     this.unbounded = unbounded(boxes, count);
+  }
+  /** An equal tree (copied nodes and order) over the same boxes. */
+  clone(): BoxBVH {
+    return new BoxBVH(this.nodes.slice(), this.order.slice(), this.count, this.depth, this.boxes);
+  }
+  /** The tree as JSON, bit for bit (see {@link BVHJSON}), with the boxes. */
+  toJSON(): BVHJSON {
+    return treeJSON(this);
+  }
+  /** The tree a {@link toJSON} result describes, over a `Float64Array` copy of its boxes. */
+  static fromJSON(json: unknown): BoxBVH {
+    return treeFromJSON(json, 'boxes') as BoxBVH;
   }
 }
 
@@ -150,19 +265,31 @@ function uintView(nodes: Float32Array): Uint32Array {
 
 // --- Validation ---------------------------------------------------------------------------------
 
+/** An array-like as it is (the tree refers to it); another iterable (a Set, a generator) read once into a Float64Array. */
 function checkArray(where: string, name: string, value: unknown): ArrayLike<unknown> {
-  if (value === null || typeof value !== 'object' || typeof (value as ArrayLike<unknown>).length !== 'number') {
-    throw new TypeError(`${where}: ${name} must be an array-like of numbers, got ${value === null ? 'null' : typeof value}`);
+  if (value !== null && typeof value === 'object') {
+    if (typeof (value as ArrayLike<unknown>).length === 'number') return value as ArrayLike<unknown>;
+    if (Symbol.iterator in value) {
+      const a = Array.from(value as Iterable<unknown>);
+      for (let i = 0; i < a.length; i++) if (typeof a[i] !== 'number') throw new TypeError(`${where}: ${name}[${i}] must be a number, got ${typeof a[i]}`);
+      return Float64Array.from(a as number[]);
+    }
   }
-  return value as ArrayLike<unknown>;
+  throw new TypeError(`${where}: ${name} must be an array-like or iterable of numbers, got ${value === null ? 'null' : typeof value}`);
 }
 
+/** The library's input rule on `n` entries: a non-number or NaN (or ±Infinity unless allowed) a TypeError, beyond float32 a RangeError. */
 function checkFinite(where: string, name: string, a: ArrayLike<unknown>, n: number, allowInfinite = false): void {
   const typed = ArrayBuffer.isView(a);
   for (let i = 0; i < n; i++) {
-    const v = a[i];
-    if (!typed && typeof v !== 'number') throw new TypeError(`${where}: ${name}[${i}] must be a number, got ${typeof v}`);
-    if (allowInfinite ? v !== v : !Number.isFinite(v as number)) throw new RangeError(`${where}: ${name}[${i}] must be ${allowInfinite ? 'a number, not NaN' : 'finite'}, got ${String(v)}`);
+    const v = a[i] as number;
+    // values within float32's finite range pass without a call (fround of NaN, ±Infinity or a value beyond is not finite)
+    const g = Math.fround(v);
+    if ((typed || typeof v === 'number') && g - g === 0) continue;
+    if (typeof v !== 'number' || v !== v || (!allowInfinite && (v === Infinity || v === -Infinity))) {
+      throw new TypeError(`${where}: ${name}[${i}] must be a ${allowInfinite ? '' : 'finite '}number, got ${typeof v === 'number' ? v : typeof v}`);
+    }
+    checkFloat32(v, where, `${name}[${i}]`);
   }
 }
 
@@ -417,11 +544,12 @@ function centroids(B: Build, count: number): void {
  * A hierarchy over the triangles of `positions` (`x, y, z` per vertex) and `indices` (three vertex
  * indices a triangle; omitted: consecutive vertex triples). Both arrays are referenced, never
  * written. `options`: `strategy` `'sah'` (binned SAH, the default) or `'center'`, `maxLeafSize`
- * (default 4). Throws a `RangeError` for a length not a multiple of 3, an index out of range or
- * not an integer, a position that is not finite, a bad option; a `TypeError` for a non-number.
+ * (default 4); another iterable is read once into a `Float64Array`. Throws a `TypeError` for a
+ * non-number, NaN or ±Infinity; a `RangeError` for a length not a multiple of 3, an index out of
+ * range or not an integer, a position beyond float32's range, a bad option.
  */
 // Wald, "On fast Construction of SAH-based Bounding Volume Hierarchies", IEEE RT 2007 (binning).
-export function fromTriangles(positions: ReadonlyNumArray, indices?: ReadonlyNumArray | null, options?: BVHOptions): MeshBVH {
+export function fromTriangles(positions: ReadonlyNumArray | Iterable<number>, indices?: ReadonlyNumArray | Iterable<number> | null, options?: BVHOptions): MeshBVH {
   const where = 'bvh.fromTriangles';
   const P = checkArray(where, 'positions', positions);
   if (P.length % 3 !== 0) throw new RangeError(`${where}: positions length must be a multiple of 3, got ${P.length}`);
@@ -435,7 +563,7 @@ export function fromTriangles(positions: ReadonlyNumArray, indices?: ReadonlyNum
     const typed = ArrayBuffer.isView(I);
     for (let i = 0; i < I.length; i++) {
       const v = I[i];
-      if (!typed && typeof v !== 'number') throw new TypeError(`${where}: indices[${i}] must be a number, got ${typeof v}`);
+      if ((!typed && typeof v !== 'number') || v !== v) throw new TypeError(`${where}: indices[${i}] must be a number, got ${typeof v === 'number' ? v : typeof v}`);
       if (!Number.isInteger(v) || (v as number) < 0 || (v as number) >= vertices) {
         throw new RangeError(`${where}: indices[${i}] must be an integer vertex index in [0, ${vertices}), got ${String(v)}`);
       }
@@ -449,35 +577,35 @@ export function fromTriangles(positions: ReadonlyNumArray, indices?: ReadonlyNum
   const ix = I as ReadonlyNumArray | null;
   for (let i = 0; i < count; i++) {
     const j = 3 * i;
-    if (ix === null) triangleBox(B.boxes, i, positions, 3 * j, 3 * j + 3, 3 * j + 6);
-    else triangleBox(B.boxes, i, positions, 3 * ix[j], 3 * ix[j + 1], 3 * ix[j + 2]);
+    if (ix === null) triangleBox(B.boxes, i, P as ReadonlyNumArray, 3 * j, 3 * j + 3, 3 * j + 6);
+    else triangleBox(B.boxes, i, P as ReadonlyNumArray, 3 * ix[j], 3 * ix[j + 1], 3 * ix[j + 2]);
   }
   centroids(B, count);
-  if (count === 0) return new MeshBVH(emptyNodes(), B.order, 0, 0, positions, ix);
+  if (count === 0) return new MeshBVH(emptyNodes(), B.order, 0, 0, P as ReadonlyNumArray, ix);
   buildTree(B, count);
   const { nodes, depth } = finish(B);
-  return new MeshBVH(nodes, B.order, count, depth, positions, ix);
+  return new MeshBVH(nodes, B.order, count, depth, P as ReadonlyNumArray, ix);
 }
 
 /**
  * A hierarchy over packed boxes (six numbers `minx miny minz maxx maxy maxz` each, `batch`'s
  * layout); `count` defaults to `floor(boxes.length / 6)`. The array is referenced, never written.
- * A NaN coordinate is a `RangeError` naming it; ±Infinity and empty (inverted) boxes are allowed,
- * as in `batch`; options as in {@link fromTriangles}.
+ * A NaN coordinate is a `TypeError` naming it, one beyond float32's range a `RangeError`; ±Infinity
+ * and empty (inverted) boxes are allowed, as in `batch`; options as in {@link fromTriangles}.
  */
-export function fromBoxes(boxes: ReadonlyNumArray, count?: number, options?: BVHOptions): BoxBVH {
+export function fromBoxes(boxes: ReadonlyNumArray | Iterable<number>, count?: number, options?: BVHOptions): BoxBVH {
   const where = 'bvh.fromBoxes';
   const A = checkArray(where, 'boxes', boxes);
   const n = checkCount(where, count, (A.length / 6) | 0);
   checkFinite(where, 'boxes', A, 6 * n, true);
   const { sah, leaf } = checkOptions(where, options);
   const B = newBuild(n, sah, leaf);
-  boxBounds(B.boxes, boxes, n);
+  boxBounds(B.boxes, A as ReadonlyNumArray, n);
   centroids(B, n);
-  if (n === 0) return new BoxBVH(emptyNodes(), B.order, 0, 0, boxes);
+  if (n === 0) return new BoxBVH(emptyNodes(), B.order, 0, 0, A as ReadonlyNumArray);
   buildTree(B, n);
   const { nodes, depth } = finish(B);
-  return new BoxBVH(nodes, B.order, n, depth, boxes);
+  return new BoxBVH(nodes, B.order, n, depth, A as ReadonlyNumArray);
 }
 
 function boxBounds(out: Float32Array, boxes: ReadonlyNumArray, n: number): void {
@@ -525,7 +653,8 @@ export function fromData(data: BVHData): MeshBVH | BoxBVH {
  * New bounds after the primitives moved, same topology: leaves from their triangles (or boxes),
  * rounded outward to float32, then every inner node from its children. Given an array (positions
  * of as many vertices, or boxes of as many boxes), the tree refers to it from then on
- * (`RangeError` if its length differs, or a coordinate is not finite). Returns `tree`.
+ * (`RangeError` if its length differs or a coordinate is beyond float32, `TypeError` for NaN or an
+ * infinite position). Returns `tree`.
  */
 export function refit<T extends MeshBVH | BoxBVH>(tree: T, positionsOrBoxes?: ReadonlyNumArray): T {
   const mesh = tree.kind === 'mesh';
@@ -545,7 +674,7 @@ export function refit<T extends MeshBVH | BoxBVH>(tree: T, positionsOrBoxes?: Re
           for (let v = 0; v < 3; v++) {
             const b = I === null ? 3 * (j + v) : 3 * I[j + v];
             const x = src[b], y = src[b + 1], z = src[b + 2];
-            if (!(x - x === 0 && y - y === 0 && z - z === 0)) throw new RangeError(`bvh.refit: positions[${b}..${b + 2}] must be finite`);
+            if (!(x - x === 0 && y - y === 0 && z - z === 0)) throw new TypeError(`bvh.refit: positions[${b}..${b + 2}] must be finite numbers`);
             if (x < x0) x0 = x; if (x > x1) x1 = x;
             if (y < y0) y0 = y; if (y > y1) y1 = y;
             if (z < z0) z0 = z; if (z > z1) z1 = z;
@@ -553,13 +682,18 @@ export function refit<T extends MeshBVH | BoxBVH>(tree: T, positionsOrBoxes?: Re
         } else {
           const b = 6 * p;
           const a0 = src[b], a1 = src[b + 1], a2 = src[b + 2], a3 = src[b + 3], a4 = src[b + 4], a5 = src[b + 5];
-          if (a0 !== a0 || a1 !== a1 || a2 !== a2 || a3 !== a3 || a4 !== a4 || a5 !== a5) throw new RangeError(`bvh.refit: boxes[${b}..${b + 5}] must not be NaN`);
+          if (a0 !== a0 || a1 !== a1 || a2 !== a2 || a3 !== a3 || a4 !== a4 || a5 !== a5) throw new TypeError(`bvh.refit: boxes[${b}..${b + 5}] must be numbers, not NaN`);
           if (a0 < x0) x0 = a0; if (a1 < y0) y0 = a1; if (a2 < z0) z0 = a2;
           if (a3 > x1) x1 = a3; if (a4 > y1) y1 = a4; if (a5 > z1) z1 = a5;
         }
       }
       f[o] = down32(x0); f[o + 1] = down32(y0); f[o + 2] = down32(z0);
       f[o + 3] = up32(x1); f[o + 4] = up32(y1); f[o + 5] = up32(z1);
+      // a finite coordinate beyond float32's range would make an infinite node box
+      if ((f[o] === -Infinity && x0 > -Infinity) || (f[o + 1] === -Infinity && y0 > -Infinity) || (f[o + 2] === -Infinity && z0 > -Infinity) ||
+        (f[o + 3] === Infinity && x1 < Infinity) || (f[o + 4] === Infinity && y1 < Infinity) || (f[o + 5] === Infinity && z1 < Infinity)) {
+        throw new RangeError(`bvh.refit: a coordinate of ${mesh ? 'triangle' : 'box'} ${order[first]}…${order[last - 1]} is beyond the float32 range (±3.4028235e38)`);
+      }
     } else {
       const l = o + 8, r = 8 * u[o + 6];
       f[o] = f[l] < f[r] ? f[l] : f[r];

@@ -278,17 +278,26 @@ describe('bvh build', () => {
     expect(() => bvh.fromTriangles(P, Uint32Array.of(0, 1))).toThrow(/indices length must be a multiple of 3/);
     expect(() => bvh.fromTriangles(P, Uint32Array.of(0, 1, 3))).toThrow(/indices\[2\] must be an integer vertex index/);
     expect(() => bvh.fromTriangles(P, [0, 1, 1.5])).toThrow(RangeError);
-    expect(() => bvh.fromTriangles(Float32Array.of(0, 0, 0, 1, NaN, 0, 0, 1, 0))).toThrow(/positions\[4\] must be finite/);
+    expect(() => bvh.fromTriangles(Float32Array.of(0, 0, 0, 1, NaN, 0, 0, 1, 0))).toThrow(TypeError);
+    expect(() => bvh.fromTriangles(Float32Array.of(0, 0, 0, 1, NaN, 0, 0, 1, 0))).toThrow(/positions\[4\] must be a finite number/);
+    expect(() => bvh.fromTriangles([0, 0, 0, 1, Infinity, 0, 0, 1, 0])).toThrow(TypeError);
+    expect(() => bvh.fromTriangles([0, 0, 0, 1, 1e39, 0, 0, 1, 0])).toThrow(/positions\[4\] = 1e\+39 is beyond the float32 range/);
+    expect(() => bvh.fromTriangles(P, [0, NaN, 1])).toThrow(TypeError);
+    expect(() => bvh.fromBoxes([0, 0, 0, 1, -1e39, 1])).toThrow(RangeError);
     expect(() => bvh.fromTriangles([0, 0, 0, 1, 0, 0, 0, 1, '0'] as unknown as number[])).toThrow(TypeError);
     expect(() => bvh.fromTriangles(null as unknown as number[])).toThrow(TypeError);
     expect(() => bvh.fromTriangles(P, null, { strategy: 'median' as 'sah' })).toThrow(/options.strategy/);
     expect(() => bvh.fromTriangles(P, null, { maxLeafSize: 0 })).toThrow(/options.maxLeafSize/);
     expect(() => bvh.fromTriangles(P, null, { maxLeafSize: 2.5 })).toThrow(RangeError);
-    expect(() => bvh.fromBoxes(Float32Array.of(0, 0, 0, 1, NaN, 1))).toThrow(/boxes\[4\] must be a number, not NaN/);
+    expect(() => bvh.fromBoxes(Float32Array.of(0, 0, 0, 1, NaN, 1))).toThrow(TypeError);
+    expect(() => bvh.fromBoxes(Float32Array.of(0, 0, 0, 1, NaN, 1))).toThrow(/boxes\[4\] must be a number, got NaN/);
     expect(() => bvh.fromBoxes([0, 0, 0, 1, '1', 1] as unknown as number[])).toThrow(TypeError);
     expect(() => bvh.fromBoxes(new Float32Array(12), 3)).toThrow(/count/);
     expect(() => bvh.refit(bvh.fromTriangles(P), P.subarray(0, 6))).toThrow(/positions must have 9/);
-    expect(() => bvh.refit(bvh.fromTriangles(P), Float32Array.of(0, 0, 0, 1, 0, NaN, 0, 1, 0))).toThrow(RangeError);
+    expect(() => bvh.refit(bvh.fromTriangles(P), Float32Array.of(0, 0, 0, 1, 0, NaN, 0, 1, 0))).toThrow(TypeError);
+    expect(() => bvh.refit(bvh.fromTriangles(P), Float64Array.of(0, 0, 0, 1, 0, 1e39, 0, 1, 0))).toThrow(RangeError);
+    expect(() => bvh.refit(bvh.fromBoxes([0, 0, 0, 1, 1, 1]), [0, 0, 0, 1, 1e39, 1])).toThrow(RangeError);
+    expect(() => bvh.refit(bvh.fromBoxes([0, 0, 0, 1, 1, 1]), [0, 0, 0, 1, NaN, 1])).toThrow(TypeError);
   });
 
   it('fromData(structuredClone(tree)) reopens a tree that answers the same, without a rebuild', () => {
@@ -309,6 +318,70 @@ describe('bvh build', () => {
     expect(m2).toEqual(m1);
     expect(() => bvh.fromData({ ...structuredClone(tree), kind: 'x' as 'mesh' })).toThrow(RangeError);
     expect(() => bvh.fromData({ ...structuredClone(tree), nodes: new Float32Array(3) })).toThrow(TypeError);
+  });
+});
+
+describe('bvh trees as values', () => {
+  const bitsOf = (f: Float32Array) => Array.from(new Uint32Array(f.buffer, f.byteOffset, f.length));
+  it('toJSON / fromJSON and clone give the same nodes bit for bit, the same order and primitives, and the same answers', () => {
+    const rng = seeded(41);
+    const m = icosphere(3);
+    const boxes = randomBoxes(rng, 400);
+    boxes.set([-Infinity, -0, 1, Infinity, 0, 2], 6 * 3);
+    for (const opts of STRATEGIES) {
+      const tree = bvh.fromTriangles(m.positions, m.indices, opts);
+      const back = bvh.MeshBVH.fromJSON(JSON.parse(JSON.stringify(tree)));
+      const copy = tree.clone();
+      expect(copy.positions).toBe(tree.positions);
+      expect(copy.nodes).not.toBe(tree.nodes);
+      for (const t of [back, copy]) {
+        expect(bitsOf(t.nodes)).toEqual(bitsOf(tree.nodes));
+        expect(t.order).toEqual(tree.order);
+        expect([t.count, t.depth]).toEqual([tree.count, tree.depth]);
+        expect(Array.from(t.positions)).toEqual(Array.from(m.positions));
+        expect(Array.from(t.indices ?? [])).toEqual(Array.from(m.indices));
+        for (const r of randomRays(rng, m, 60)) expect(viaTree(r, t)).toEqual(viaTree(r, tree));
+      }
+      const bt = bvh.fromBoxes(boxes, undefined, opts);
+      const bb = bvh.BoxBVH.fromJSON(JSON.parse(JSON.stringify(bt)));
+      for (const t of [bb, bt.clone()]) {
+        expect(bitsOf(t.nodes)).toEqual(bitsOf(bt.nodes));
+        expect(t.order).toEqual(bt.order);
+        expect(Array.from(t.boxes).map((x) => Object.is(x, -0))).toEqual(Array.from(boxes).map((x) => Object.is(x, -0)));
+        expect(Array.from(t.boxes)).toEqual(Array.from(boxes));
+      }
+    }
+    // a mesh without indices, and the empty tree
+    const flat = bvh.fromTriangles([0, 0, 0, 1, 0, 0, 0, 1, 0]);
+    expect(bvh.MeshBVH.fromJSON(JSON.parse(JSON.stringify(flat))).indices).toBe(null);
+    const empty = bvh.fromBoxes([]);
+    expect(bitsOf(bvh.BoxBVH.fromJSON(JSON.parse(JSON.stringify(empty))).nodes)).toEqual(bitsOf(empty.nodes));
+  });
+
+  it('fromJSON refuses a broken tree (links out of range, another kind, bad numbers) with a TypeError or RangeError', () => {
+    const json = JSON.parse(JSON.stringify(bvh.fromTriangles(icosphere(1).positions, icosphere(1).indices)));
+    const bad = (patch: Record<string, unknown>) => () => bvh.MeshBVH.fromJSON({ ...json, ...patch });
+    expect(bad({})).not.toThrow();
+    expect(bad({ kind: 'boxes' })).toThrow(RangeError);
+    expect(bad({ links: json.links.map((x: number, i: number) => (i === 0 ? 1 : x)) })).toThrow(/links\[0\.\.1\]/);
+    expect(bad({ links: json.links.map((x: number, i: number) => (i === json.links.length - 1 ? x + 1000 : x)) })).toThrow(RangeError);
+    expect(bad({ order: json.order.map((x: number, i: number) => (i === 0 ? json.count : x)) })).toThrow(/order\[0\]/);
+    expect(bad({ bounds: json.bounds.slice(1) })).toThrow(RangeError);
+    expect(bad({ positions: null })).toThrow(TypeError);
+    expect(bad({ indices: json.indices.map((x: number, i: number) => (i === 2 ? 1e6 : x)) })).toThrow(/indices\[2\]/);
+    expect(() => bvh.BoxBVH.fromJSON(json)).toThrow(RangeError);
+    expect(() => bvh.MeshBVH.fromJSON(null)).toThrow(TypeError);
+  });
+
+  it('a Set or generator is read once into a Float64Array the tree refers to; an array-like is referenced as it is', () => {
+    const P = [1, -2, 3.5, 4, 5, 6, 7, 8.5, -9];
+    function* gen() { yield* P; }
+    const t = bvh.fromTriangles(gen());
+    expect(t.positions).toBeInstanceOf(Float64Array);
+    expect(Array.from(t.positions)).toEqual(P);
+    expect(bvh.fromTriangles(P).positions).toBe(P);
+    expect(Array.from(bvh.fromBoxes(new Set([1, -2, 3.5, 4, 5, 6])).boxes)).toEqual([1, -2, 3.5, 4, 5, 6]);
+    expect(() => bvh.fromTriangles({} as unknown as number[])).toThrow(TypeError);
   });
 });
 

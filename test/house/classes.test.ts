@@ -9,6 +9,7 @@
 import { readFileSync } from 'node:fs';
 import { inspect } from 'node:util';
 import { describe, expect, it } from 'vitest';
+import { fromBoxes, fromTriangles } from '../../src/accel/bvh.js';
 
 interface ModuleEntry {
   name: string;
@@ -102,6 +103,31 @@ const CONTRACTS: Record<string, Contract> = {
       return [...j.start, ...j.end, j.startTime, j.endTime].map((v) => (v === '-0' ? -0 : Number(v)));
     },
     special: (C) => new C(translation(-0, 1, 2), -0, translation(3, -0, 4), 1.5),
+  },
+  // A tree is built by its factory (the constructor takes a built tree's arrays as they are): the
+  // contract's arguments are the factory's arrays, and what it stores is the primitives it reads.
+  // An array-like is referenced (never copied, never written); a Set or generator is read once into
+  // a Float64Array. clone() copies the tree over the same primitives; toJSON() writes the node
+  // boxes, links and order with the primitives, so fromJSON stands alone.
+  MeshBVH: {
+    arrays: [
+      [1, -2, 3.5, 4, 5, 6, 7, 8.5, -9, 10, 11, 12],
+      [0, 1, 2, 3, 1, 2],
+    ],
+    scalars: [],
+    construct: (_C, [positions, indices]) => fromTriangles(positions as number[], indices as number[]),
+    stored: (x) => {
+      const t = x as unknown as { positions: ArrayLike<number>; indices: ArrayLike<number> | null };
+      return [...Array.from(t.positions), ...(t.indices === null ? [] : Array.from(t.indices))];
+    },
+    special: () => fromTriangles([-0, 1, 2, 3, -0, 4, 5, 6, -0, 3.4028234663852886e38, 7, 8], [0, 1, 2, 1, 2, 3]),
+  },
+  BoxBVH: {
+    arrays: [[1, -2, 3.5, 4, 5, 6, -1, -1.5, -4, 0.5, 0.25, 2]],
+    scalars: [],
+    construct: (_C, [boxes]) => fromBoxes(boxes as number[]),
+    stored: (x) => Array.from((x as unknown as { boxes: ArrayLike<number> }).boxes),
+    special: () => fromBoxes([-Infinity, -0, 1, Infinity, 0, 2, 5, -0, -Infinity, 6, 1, Infinity]),
   },
 };
 
