@@ -280,6 +280,12 @@ function checkArray(where: string, name: string, value: unknown): ArrayLike<unkn
 
 /** The library's input rule on `n` entries: a non-number or NaN (or ±Infinity unless allowed) a TypeError, beyond float32 a RangeError. */
 function checkFinite(where: string, name: string, a: ArrayLike<unknown>, n: number, allowInfinite = false): void {
+  if (a instanceof Float32Array) {
+    // float32 values: only NaN (and ±Infinity unless allowed) can fail, found by the loop below
+    let ok = true;
+    if (allowInfinite) { for (let i = 0; i < n; i++) if (a[i] !== a[i]) { ok = false; break; } } else { for (let i = 0; i < n; i++) if (a[i] - a[i] !== 0) { ok = false; break; } }
+    if (ok) return;
+  }
   const typed = ArrayBuffer.isView(a);
   for (let i = 0; i < n; i++) {
     const v = a[i] as number;
@@ -313,9 +319,9 @@ const BINS = 16;
 const SAH_MIN = 16;
 
 interface Build {
-  boxes: Float32Array; // per slot of `order`, its primitive's outward-rounded float32 bounds (moved with it)
-  cent: Float32Array; // per slot, its primitive's float32 centroid
-  order: Uint32Array;
+  boxes: Float32Array; // per primitive, its outward-rounded float32 bounds
+  cent: Float32Array; // per primitive, its float32 centroid
+  order: Uint32Array; // the tree's own order, partitioned in place (boxes and centroids read through it)
   nodes: Float32Array;
   info: Uint32Array;
   used: number;
@@ -337,16 +343,27 @@ function halfArea(x0: number, y0: number, z0: number, x1: number, y1: number, z1
 
 function buildTree(B: Build, count: number): void {
   // the node array holds at most 2·count − 1 nodes
-  buildNode(B, 0, count, 0);
+  const so = boundsAt(0, 0);
+  nodeBounds(B.order, B.boxes, B.cent, 0, count, so);
+  buildNode(B, 0, count, 0, so);
 }
 
-// Bounds of a node's primitives (NB[0..5]) and of their centroids (NB[6..11]).
-const NB = /*@__PURE__*/ new Float64Array(12);
-function nodeBounds(bx: Float32Array, c: Float32Array, start: number, end: number): void {
+// The bounds of the nodes waiting to be built, a level's left and right child: of the node's
+// primitives (0–5) and of their centroids (6–11), 12 a node. A node gets them from its parent's
+// split (an SAH partition sums them as it goes), so a binned node spends no pass on its bounds.
+let LV = /*@__PURE__*/ new Float64Array(24 * 64);
+function boundsAt(level: number, side: number): number {
+  const so = 12 * (2 * level + side);
+  if (so + 12 > LV.length) { const l = new Float64Array(2 * (so + 12)); l.set(LV); LV = l; }
+  return so;
+}
+
+/** Bounds of the primitives of order[start, end): of their boxes and of their centroids, into LV at `so`. */
+function nodeBounds(order: Uint32Array, bx: Float32Array, c: Float32Array, start: number, end: number, so: number): void {
   let x0 = Infinity, y0 = Infinity, z0 = Infinity, x1 = -Infinity, y1 = -Infinity, z1 = -Infinity;
   let cx0 = Infinity, cy0 = Infinity, cz0 = Infinity, cx1 = -Infinity, cy1 = -Infinity, cz1 = -Infinity;
   for (let k = start; k < end; k++) {
-    const b = 6 * k, q = 3 * k;
+    const p = order[k], b = 6 * p, q = 3 * p;
     let v = bx[b];
     if (v < x0) x0 = v;
     v = bx[b + 1]; if (v < y0) y0 = v;
@@ -358,15 +375,16 @@ function nodeBounds(bx: Float32Array, c: Float32Array, start: number, end: numbe
     v = c[q + 1]; if (v < cy0) cy0 = v; if (v > cy1) cy1 = v;
     v = c[q + 2]; if (v < cz0) cz0 = v; if (v > cz1) cz1 = v;
   }
-  NB[0] = x0; NB[1] = y0; NB[2] = z0; NB[3] = x1; NB[4] = y1; NB[5] = z1;
-  NB[6] = cx0; NB[7] = cy0; NB[8] = cz0; NB[9] = cx1; NB[10] = cy1; NB[11] = cz1;
+  const L = LV;
+  L[so] = x0; L[so + 1] = y0; L[so + 2] = z0; L[so + 3] = x1; L[so + 4] = y1; L[so + 5] = z1;
+  L[so + 6] = cx0; L[so + 7] = cy0; L[so + 8] = cz0; L[so + 9] = cx1; L[so + 10] = cy1; L[so + 11] = cz1;
 }
 
 // The best split found so far by binAxis: cost, axis, bin.
 const BEST = /*@__PURE__*/ new Float64Array(3); // cost, axis, bin
 
-/** Bins the centroids of slots [start, end) along `a` into `nb` bins and keeps the cheapest SAH split. */
-function binAxis(bx: Float32Array, c: Float32Array, start: number, end: number, a: number, lo: number, scale: number, nb: number): void {
+/** Bins the centroids of order[start, end) along `a` into `nb` bins and keeps the cheapest SAH split. */
+function binAxis(order: Uint32Array, bx: Float32Array, c: Float32Array, start: number, end: number, a: number, lo: number, scale: number, nb: number): void {
   const n = end - start;
   for (let i = 0; i < nb; i++) {
     BIN_N[i] = 0;
@@ -374,18 +392,20 @@ function binAxis(bx: Float32Array, c: Float32Array, start: number, end: number, 
     BIN_B[g] = Infinity; BIN_B[g + 1] = Infinity; BIN_B[g + 2] = Infinity;
     BIN_B[g + 3] = -Infinity; BIN_B[g + 4] = -Infinity; BIN_B[g + 5] = -Infinity;
   }
+  const N = BIN_N, G = BIN_B;
   for (let k = start; k < end; k++) {
-    let i = ((c[3 * k + a] - lo) * scale) | 0;
+    const p = order[k];
+    let i = ((c[3 * p + a] - lo) * scale) | 0;
     if (i >= nb) i = nb - 1;
-    BIN_N[i]++;
-    const b = 6 * k, g = 6 * i;
+    N[i]++;
+    const b = 6 * p, g = 6 * i;
     let v = bx[b];
-    if (v < BIN_B[g]) BIN_B[g] = v;
-    v = bx[b + 1]; if (v < BIN_B[g + 1]) BIN_B[g + 1] = v;
-    v = bx[b + 2]; if (v < BIN_B[g + 2]) BIN_B[g + 2] = v;
-    v = bx[b + 3]; if (v > BIN_B[g + 3]) BIN_B[g + 3] = v;
-    v = bx[b + 4]; if (v > BIN_B[g + 4]) BIN_B[g + 4] = v;
-    v = bx[b + 5]; if (v > BIN_B[g + 5]) BIN_B[g + 5] = v;
+    if (v < G[g]) G[g] = v;
+    v = bx[b + 1]; if (v < G[g + 1]) G[g + 1] = v;
+    v = bx[b + 2]; if (v < G[g + 2]) G[g + 2] = v;
+    v = bx[b + 3]; if (v > G[g + 3]) G[g + 3] = v;
+    v = bx[b + 4]; if (v > G[g + 4]) G[g + 4] = v;
+    v = bx[b + 5]; if (v > G[g + 5]) G[g + 5] = v;
   }
   // sweep from the right: area and count of bins i … nb − 1
   let rx0 = Infinity, ry0 = Infinity, rz0 = Infinity, rx1 = -Infinity, ry1 = -Infinity, rz1 = -Infinity, rn = 0;
@@ -417,90 +437,113 @@ function binAxis(bx: Float32Array, c: Float32Array, start: number, end: number, 
   }
 }
 
-function buildNode(B: Build, start: number, end: number, level: number): number {
+function buildNode(B: Build, start: number, end: number, level: number, so: number): number {
   const node = B.used++;
   const f = B.nodes, u = B.info, order = B.order, c = B.cent;
   if (level > B.depth) B.depth = level;
-  nodeBounds(B.boxes, c, start, end);
+  const sl = boundsAt(level + 1, 0), sr = boundsAt(level + 1, 1);
+  const L = LV;
   const o = 8 * node;
-  f[o] = NB[0]; f[o + 1] = NB[1]; f[o + 2] = NB[2]; f[o + 3] = NB[3]; f[o + 4] = NB[4]; f[o + 5] = NB[5];
+  f[o] = L[so]; f[o + 1] = L[so + 1]; f[o + 2] = L[so + 2]; f[o + 3] = L[so + 3]; f[o + 4] = L[so + 4]; f[o + 5] = L[so + 5];
   const n = end - start;
-  const ex = NB[9] - NB[6], ey = NB[10] - NB[7], ez = NB[11] - NB[8];
-  let axis = -1, split = 0;
+  const ex = L[so + 9] - L[so + 6], ey = L[so + 10] - L[so + 7], ez = L[so + 11] - L[so + 8];
+  let axis = -1, split = 0, ready = false;
   if (n > 1 && (ex > 0 || ey > 0 || ez > 0)) {
     if (B.sah && n > SAH_MIN) {
       // binned SAH (Wald 2007): cost A_l·N_l + A_r·N_r against the leaf's A·(N − 1)
-      BEST[0] = n <= B.leaf ? halfArea(NB[0], NB[1], NB[2], NB[3], NB[4], NB[5]) * (n - 1) : Infinity;
+      BEST[0] = n <= B.leaf ? halfArea(L[so], L[so + 1], L[so + 2], L[so + 3], L[so + 4], L[so + 5]) * (n - 1) : Infinity;
       BEST[1] = -1; BEST[2] = 0;
       // fewer bins for few primitives (the per-node constant cost dominates the small nodes)
       const nb = n < BINS ? (n < 4 ? 4 : n) : BINS;
-      const cx0 = NB[6], cy0 = NB[7], cz0 = NB[8];
+      const cx0 = L[so + 6], cy0 = L[so + 7], cz0 = L[so + 8];
       // along the longest centroid extent only (three axes cost three times the build for a
       // few percent of SAH cost; bench/bvh.ts reports both strategies' SAH cost)
       const a = ex >= ey ? (ex >= ez ? 0 : 2) : ey >= ez ? 1 : 2;
-      binAxis(B.boxes, c, start, end, a, a === 0 ? cx0 : a === 1 ? cy0 : cz0, nb / (a === 0 ? ex : a === 1 ? ey : ez), nb);
+      binAxis(order, B.boxes, c, start, end, a, a === 0 ? cx0 : a === 1 ? cy0 : cz0, nb / (a === 0 ? ex : a === 1 ? ey : ez), nb);
       axis = BEST[1];
       if (axis >= 0) {
         const lo = axis === 0 ? cx0 : axis === 1 ? cy0 : cz0, ext = axis === 0 ? ex : axis === 1 ? ey : ez;
-        split = partitionBins(order, B.boxes, c, axis, start, end, lo, nb / ext, nb, BEST[2]);
+        split = partitionBins(order, B.boxes, c, axis, start, end, lo, nb / ext, nb, BEST[2], sl, sr);
+        ready = true;
       }
     } else if (n > B.leaf) {
       // centre split: the middle of the longest centroid extent
       axis = ex >= ey ? (ex >= ez ? 0 : 2) : ey >= ez ? 1 : 2;
-      const mid = axis === 0 ? NB[6] + ex / 2 : axis === 1 ? NB[7] + ey / 2 : NB[8] + ez / 2;
-      split = partitionBelow(order, B.boxes, c, axis, start, end, mid);
+      const mid = axis === 0 ? L[so + 6] + ex / 2 : axis === 1 ? L[so + 7] + ey / 2 : L[so + 8] + ez / 2;
+      split = partitionBelow(order, B.boxes, c, axis, start, end, mid, sl, sr);
+      ready = true;
     }
   }
   if (n > B.leaf && (axis < 0 || split <= start || split >= end)) {
     // equal centroids (or no split that separates them): halve the range
     axis = axis < 0 ? 0 : axis; split = start + (n >> 1);
+    ready = false;
   }
   if (axis < 0 || split <= start || split >= end) {
     u[o + 6] = start; u[o + 7] = (LEAF | n) >>> 0;
     return node;
   }
-  buildNode(B, start, split, level + 1);
-  u[o + 6] = buildNode(B, split, end, level + 1);
+  if (!ready) { nodeBounds(order, B.boxes, c, start, split, sl); nodeBounds(order, B.boxes, c, split, end, sr); }
+  buildNode(B, start, split, level + 1, sl);
+  u[o + 6] = buildNode(B, split, end, level + 1, sr);
   u[o + 7] = axis;
   return node;
 }
 
-/** Swaps slots i and j of the build: the primitive index, its box and its centroid. */
-function swapSlots(order: Uint32Array, bx: Float32Array, c: Float32Array, i: number, j: number): void {
-  const t = order[i]; order[i] = order[j]; order[j] = t;
-  let x: number;
-  const a = 6 * i, b = 6 * j;
-  x = bx[a]; bx[a] = bx[b]; bx[b] = x;
-  x = bx[a + 1]; bx[a + 1] = bx[b + 1]; bx[b + 1] = x;
-  x = bx[a + 2]; bx[a + 2] = bx[b + 2]; bx[b + 2] = x;
-  x = bx[a + 3]; bx[a + 3] = bx[b + 3]; bx[b + 3] = x;
-  x = bx[a + 4]; bx[a + 4] = bx[b + 4]; bx[b + 4] = x;
-  x = bx[a + 5]; bx[a + 5] = bx[b + 5]; bx[b + 5] = x;
-  const p = 3 * i, q = 3 * j;
-  x = c[p]; c[p] = c[q]; c[q] = x;
-  x = c[p + 1]; c[p + 1] = c[q + 1]; c[q + 1] = x;
-  x = c[p + 2]; c[p + 2] = c[q + 2]; c[q + 2] = x;
-}
 
-/** Reorders slots [start, end) so those whose centroid falls in a bin below `bin` come first; returns the split. */
-function partitionBins(order: Uint32Array, bx: Float32Array, c: Float32Array, axis: number, start: number, end: number, lo: number, scale: number, nb: number, bin: number): number {
+/**
+ * Reorders order[start, end) so the primitives whose centroid falls in a bin below `bin` come
+ * first, summing each side's bounds (boxes and centroids) into LV at `sl`, `sr`; returns the split.
+ */
+function partitionBins(order: Uint32Array, bx: Float32Array, c: Float32Array, axis: number, start: number, end: number, lo: number, scale: number, nb: number, bin: number, sl: number, sr: number): number {
+  let ax0 = Infinity, ay0 = Infinity, az0 = Infinity, ax1 = -Infinity, ay1 = -Infinity, az1 = -Infinity;
+  let bx0 = Infinity, by0 = Infinity, bz0 = Infinity, bx1 = -Infinity, by1 = -Infinity, bz1 = -Infinity;
+  let lx0 = Infinity, ly0 = Infinity, lz0 = Infinity, lx1 = -Infinity, ly1 = -Infinity, lz1 = -Infinity;
+  let rx0 = Infinity, ry0 = Infinity, rz0 = Infinity, rx1 = -Infinity, ry1 = -Infinity, rz1 = -Infinity;
   let i = start, j = end - 1;
   while (i <= j) {
-    let k = ((c[3 * i + axis] - lo) * scale) | 0;
+    const p = order[i], q = 3 * p, b = 6 * p;
+    const x = c[q], y = c[q + 1], z = c[q + 2];
+    let k = (((axis === 0 ? x : axis === 1 ? y : z) - lo) * scale) | 0;
     if (k >= nb) k = nb - 1;
-    if (k < bin) i++;
-    else { swapSlots(order, bx, c, i, j); j--; }
+    const x0 = bx[b], y0 = bx[b + 1], z0 = bx[b + 2], x1 = bx[b + 3], y1 = bx[b + 4], z1 = bx[b + 5];
+    if (k < bin) {
+      if (x < ax0) ax0 = x; if (x > ax1) ax1 = x;
+      if (y < ay0) ay0 = y; if (y > ay1) ay1 = y;
+      if (z < az0) az0 = z; if (z > az1) az1 = z;
+      if (x0 < lx0) lx0 = x0; if (y0 < ly0) ly0 = y0; if (z0 < lz0) lz0 = z0;
+      if (x1 > lx1) lx1 = x1; if (y1 > ly1) ly1 = y1; if (z1 > lz1) lz1 = z1;
+      i++;
+    } else {
+      if (x < bx0) bx0 = x; if (x > bx1) bx1 = x;
+      if (y < by0) by0 = y; if (y > by1) by1 = y;
+      if (z < bz0) bz0 = z; if (z > bz1) bz1 = z;
+      if (x0 < rx0) rx0 = x0; if (y0 < ry0) ry0 = y0; if (z0 < rz0) rz0 = z0;
+      if (x1 > rx1) rx1 = x1; if (y1 > ry1) ry1 = y1; if (z1 > rz1) rz1 = z1;
+      order[i] = order[j]; order[j] = p;
+      j--;
+    }
   }
+  const L = LV;
+  L[sl] = lx0; L[sl + 1] = ly0; L[sl + 2] = lz0; L[sl + 3] = lx1; L[sl + 4] = ly1; L[sl + 5] = lz1;
+  L[sr] = rx0; L[sr + 1] = ry0; L[sr + 2] = rz0; L[sr + 3] = rx1; L[sr + 4] = ry1; L[sr + 5] = rz1;
+  L[sl + 6] = ax0; L[sl + 7] = ay0; L[sl + 8] = az0; L[sl + 9] = ax1; L[sl + 10] = ay1; L[sl + 11] = az1;
+  L[sr + 6] = bx0; L[sr + 7] = by0; L[sr + 8] = bz0; L[sr + 9] = bx1; L[sr + 10] = by1; L[sr + 11] = bz1;
   return i;
 }
 
-/** Reorders slots [start, end) so those whose centroid coordinate is below `mid` come first. */
-function partitionBelow(order: Uint32Array, bx: Float32Array, c: Float32Array, axis: number, start: number, end: number, mid: number): number {
+/**
+ * Reorders order[start, end) so the primitives whose centroid coordinate is below `mid` come first, then
+ * sums each side's bounds into LV at `sl`, `sr` (a pass over small nodes only in an SAH build).
+ */
+function partitionBelow(order: Uint32Array, bx: Float32Array, c: Float32Array, axis: number, start: number, end: number, mid: number, sl: number, sr: number): number {
   let i = start, j = end - 1;
   while (i <= j) {
-    if (c[3 * i + axis] < mid) i++;
-    else { swapSlots(order, bx, c, i, j); j--; }
+    const p = order[i];
+    if (c[3 * p + axis] < mid) i++;
+    else { order[i] = order[j]; order[j] = p; j--; }
   }
+  nodeBounds(order, bx, c, start, i, sl); nodeBounds(order, bx, c, i, end, sr);
   return i;
 }
 
@@ -561,7 +604,10 @@ export function fromTriangles(positions: ReadonlyNumArray | Iterable<number>, in
     I = checkArray(where, 'indices', indices);
     if (I.length % 3 !== 0) throw new RangeError(`${where}: indices length must be a multiple of 3, got ${I.length}`);
     const typed = ArrayBuffer.isView(I);
-    for (let i = 0; i < I.length; i++) {
+    // unsigned integer arrays hold integers ≥ 0: only the range is checked, and only on failure index by index
+    let mx = -1;
+    if (I instanceof Uint32Array || I instanceof Uint16Array || I instanceof Uint8Array) for (let i = 0; i < I.length; i++) if (I[i] > mx) mx = I[i];
+    if (mx < 0 || mx >= vertices) for (let i = 0; i < I.length; i++) {
       const v = I[i];
       if ((!typed && typeof v !== 'number') || v !== v) throw new TypeError(`${where}: indices[${i}] must be a number, got ${typeof v === 'number' ? v : typeof v}`);
       if (!Number.isInteger(v) || (v as number) < 0 || (v as number) >= vertices) {
