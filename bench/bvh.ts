@@ -17,6 +17,7 @@ import * as bvh from '../src/accel/bvh.js';
 import * as rb from '../src/kernels/batch.js';
 import * as fr from '../src/geometry/frustum.js';
 import * as mat4 from '../src/core/mat4.js';
+import * as tri from '../src/geometry/triangle.js';
 import { Rng } from '../oracle/rng.js';
 import { icosphere, adjacency } from '../oracle/triangle.js';
 import type { Mesh } from '../oracle/normals.js';
@@ -153,6 +154,49 @@ export function sahCost(tree: bvh.MeshBVH | bvh.BoxBVH): number {
   let cost = 0;
   for (let o = 0; o < f.length; o += 8) cost += (area(o) / root) * (u[o + 7] & 0x80000000 ? u[o + 7] & 0x7fffffff : 1);
   return cost;
+}
+
+/**
+ * Nodes a nearest-child-first walk enters for one ray (a measure of the tree, as in the SAH
+ * literature): float64 slab tests on the node boxes, leaves by `triangle.intersectRay`, a waiting
+ * node skipped once the nearest hit is nearer than its entry. The walk of `bvh.intersectRay` does
+ * the same on boxes grown by its margin (a few more nodes at most); returns [nodes, hit index].
+ */
+export function nodesVisited(tree: bvh.MeshBVH, ray: BenchRay): [number, number] {
+  const f = tree.nodes, u = tree.nodeInfo, P = tree.positions, I = tree.indices!, o = ray.origin, d = ray.direction;
+  const inv = [1 / d[0], 1 / d[1], 1 / d[2]];
+  const enter = (n: number, tLim: number): number => {
+    let t0 = 0, t1 = tLim;
+    for (let k = 0; k < 3; k++) {
+      const a = (f[8 * n + k] - o[k]) * inv[k], b = (f[8 * n + 3 + k] - o[k]) * inv[k];
+      const lo = a < b ? a : b, hi = a < b ? b : a;
+      if (lo > t0) t0 = lo;
+      if (hi < t1) t1 = hi;
+    }
+    return t0 <= t1 ? t0 : Infinity;
+  };
+  const va = new Float64Array(3), vb = new Float64Array(3), vc = new Float64Array(3);
+  let best = -1, tBest = ray.tMax, visited = 0;
+  const stack: [number, number][] = [[0, enter(0, tBest)]];
+  while (stack.length > 0) {
+    const [n, t] = stack.pop()!;
+    if (t === Infinity || t > tBest) continue;
+    visited++;
+    const w = u[8 * n + 7];
+    if (w & 0x80000000) {
+      for (let j = u[8 * n + 6], e = j + (w & 0x7fffffff); j < e; j++) {
+        const i = tree.order[j];
+        for (const [v, k] of [[va, 0], [vb, 1], [vc, 2]] as const) { const b = 3 * I[3 * i + k]; v[0] = P[b]; v[1] = P[b + 1]; v[2] = P[b + 2]; }
+        const th = tri.intersectRay(ray, va, vb, vc);
+        if (th !== Infinity && (th < tBest || best < 0 || (th === tBest && i < best))) { best = i; tBest = th; }
+      }
+    } else {
+      const l = n + 1, r = u[8 * n + 6], tl = enter(l, tBest), tr = enter(r, tBest);
+      // nearest child on top of the stack
+      if (tl <= tr) { stack.push([r, tr], [l, tl]); } else { stack.push([l, tl], [r, tr]); }
+    }
+  }
+  return [visited, best];
 }
 
 /** 10^5 small boxes in a 200-unit cube and a frustum that keeps about 5 % of them. */
@@ -299,9 +343,15 @@ async function extra(opts: { quick: boolean; log: (line: string) => void }): Pro
       sahCost: { sah: sahCost(sah), center: sahCost(center) },
       nodes: { sah: sah.nodes.length / 8, center: center.nodes.length / 8 },
       bytesPerTriangle: { raymath: (sah.nodes.byteLength + sah.order.byteLength) / tris, threeMeshBVH: theirBytes / tris },
+      // mean over 2000 random rays (from a sphere into the box, as the speed cases) and a 44 × 44 camera grid
+      nodesPerRay: {} as Record<string, { sah: number; center: number }>,
     };
+    for (const [kind, rays] of [['random', randomRays(new Rng(0x5eed), m, 2000)], ['camera', cameraRays(m, 44)]] as const) {
+      const mean = (t: bvh.MeshBVH) => rays.reduce((a, r) => a + nodesVisited(t, r)[0], 0) / rays.length;
+      row.nodesPerRay[kind] = { sah: mean(sah), center: mean(center) };
+    }
     out[name] = row;
-    opts.log(`bvh ${name}: ${tris} triangles, SAH cost ${row.sahCost.sah.toFixed(1)} (SAH) / ${row.sahCost.center.toFixed(1)} (center), ${row.bytesPerTriangle.raymath.toFixed(1)} B/triangle (three-mesh-bvh ${row.bytesPerTriangle.threeMeshBVH.toFixed(1)})`);
+    opts.log(`bvh ${name}: ${tris} triangles, SAH cost ${row.sahCost.sah.toFixed(1)} (SAH) / ${row.sahCost.center.toFixed(1)} (center), ${row.bytesPerTriangle.raymath.toFixed(1)} B/triangle (three-mesh-bvh ${row.bytesPerTriangle.threeMeshBVH.toFixed(1)}), nodes a ray ${Object.entries(row.nodesPerRay).map(([k, v]) => `${k} ${v.sah.toFixed(1)} (SAH) / ${v.center.toFixed(1)} (center)`).join(', ')}`);
   }
   return out;
 }

@@ -8,7 +8,7 @@
 import { describe, expect, it } from 'vitest';
 import * as bvh from '../../src/accel/bvh.js';
 import * as rb from '../../src/kernels/batch.js';
-import { aimedFromInside, bvhFamily, cameraRays, cullScene, grazingRays, missRows, randomRays, regimes, sahCost, terrain, threeBVH, torusKnot } from '../../bench/bvh.js';
+import { aimedFromInside, bvhFamily, cameraRays, cullScene, grazingRays, missRows, nodesVisited, randomRays, regimes, sahCost, terrain, threeBVH, torusKnot } from '../../bench/bvh.js';
 import { icosphere } from '../../oracle/triangle.js';
 import { Rng } from '../../oracle/rng.js';
 
@@ -98,6 +98,22 @@ describe('bvh benchmark family', { timeout: 120_000 }, () => {
     expect(kept / 20_000).toBeLessThan(0.3);
     expect(bvh.cullBoxes(b, bvh.fromBoxes(boxes), frustum)).toBe(kept);
     expect(b).toEqual(a);
+  });
+
+  it('nodesVisited walks to the hit of bvh.intersectRay (same index on every ray), entering at least the root and at most every node', () => {
+    const m = torusKnot(60, 10), hit = new Float64Array(5);
+    for (const opts of [{}, { strategy: 'center' as const }]) {
+      const tree = bvh.fromTriangles(m.positions, m.indices, opts);
+      let hits = 0;
+      for (const r of [...randomRays(new Rng(3), m, 300), ...cameraRays(m, 12)]) {
+        const [n, i] = nodesVisited(tree, r);
+        expect(i).toBe(bvh.intersectRay(hit, tree, r));
+        expect(n).toBeGreaterThanOrEqual(i >= 0 ? 2 : 0);
+        expect(n).toBeLessThanOrEqual(tree.nodes.length / 8);
+        if (i >= 0) hits++;
+      }
+      expect(hits).toBeGreaterThan(100);
+    }
   });
 
   it('SAH cost is at least the root (1) plus one triangle per triangle over the root area, and the chart points name existing cases', () => {
