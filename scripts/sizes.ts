@@ -93,6 +93,9 @@ export const CONSTRUCTS: Record<string, string> = {
   'frustum.create': 'Frustum',
   'simd.createArena': 'Arena',
   'chapter.animateAABB': 'AnimatedTransform',
+  'bvh.fromTriangles': 'MeshBVH',
+  'bvh.fromBoxes': 'BoxBVH',
+  'bvh.fromData': 'MeshBVH',
 };
 
 /** The function README's size table shows for each subpath (the others are in the record). */

@@ -130,10 +130,12 @@ function treeJSON(t: MeshBVH | BoxBVH): BVHJSON {
 }
 
 /**
- * The tree a {@link BVHJSON} describes. Checks the shape and every link (children after their
- * parent, leaf ranges and `order` within the primitives), not the bounds: `TypeError`/`RangeError`.
+ * The nodes and order a {@link BVHJSON} describes, into TREE_JSON. Checks the shape and every link
+ * (children after their parent, leaf ranges and `order` within the primitives), not the bounds:
+ * `TypeError`/`RangeError`. Each class reads its primitives (so neither class ships the other).
  */
-function treeFromJSON(json: unknown, kind: 'mesh' | 'boxes'): MeshBVH | BoxBVH {
+const TREE_JSON: { nodes: Float32Array; order: Uint32Array; count: number; depth: number; json: Record<string, unknown> } = { nodes: /*@__PURE__*/ new Float32Array(0), order: /*@__PURE__*/ new Uint32Array(0), count: 0, depth: 0, json: {} };
+function treeFromJSON(json: unknown, kind: 'mesh' | 'boxes'): void {
   const where = kind === 'mesh' ? 'MeshBVH.fromJSON' : 'BoxBVH.fromJSON';
   const o = jsonObject(json, where);
   if (o.kind !== kind) throw new RangeError(`${where}: json.kind must be '${kind}', got ${String(o.kind)}`);
@@ -154,14 +156,7 @@ function treeFromJSON(json: unknown, kind: 'mesh' | 'boxes'): MeshBVH | BoxBVH {
     if (leaf ? a + (w & 0x7fffffff) > count : i + 1 >= n || a <= i + 1 || a >= n || w > 2) throw new RangeError(`${where}: json.links[${2 * i}..${2 * i + 1}] must be a leaf range within count or children after node ${i}`);
     u[8 * i + 6] = a; u[8 * i + 7] = w;
   }
-  if (kind === 'mesh') {
-    const P = fromJSONNumbers(o.positions, Array.isArray(o.positions) ? o.positions.length : 0, where, 'positions');
-    if (P.length % 3 !== 0) throw new RangeError(`${where}: json.positions length must be a multiple of 3, got ${P.length}`);
-    const I = o.indices === null || o.indices === undefined ? null : fromJSONIntegers(o.indices, 3 * count, P.length / 3, where, 'indices');
-    if (I === null && P.length !== 9 * count) throw new RangeError(`${where}: json.positions must hold 9 numbers a triangle without indices`);
-    return new MeshBVH(nodes, order, count, depth, Float64Array.from(P), I === null ? null : Uint32Array.from(I));
-  }
-  return new BoxBVH(nodes, order, count, depth, Float64Array.from(fromJSONNumbers(o.boxes, 6 * count, where, 'boxes')));
+  TREE_JSON.nodes = nodes; TREE_JSON.order = order; TREE_JSON.count = count; TREE_JSON.depth = depth; TREE_JSON.json = o;
 }
 
 function fromJSONIntegers(json: unknown, n: number, below: number, where: string, name: string): number[] {
@@ -210,7 +205,14 @@ export class MeshBVH extends /*@__PURE__*/ inspectable<MeshBVH>(inspectTree) {
   }
   /** The tree a {@link toJSON} result describes, over a `Float64Array` copy of its positions. */
   static fromJSON(json: unknown): MeshBVH {
-    return treeFromJSON(json, 'mesh') as MeshBVH;
+    const where = 'MeshBVH.fromJSON';
+    treeFromJSON(json, 'mesh');
+    const { nodes, order, count, depth, json: o } = TREE_JSON;
+    const P = fromJSONNumbers(o.positions, Array.isArray(o.positions) ? o.positions.length : 0, where, 'positions');
+    if (P.length % 3 !== 0) throw new RangeError(`${where}: json.positions length must be a multiple of 3, got ${P.length}`);
+    const I = o.indices === null || o.indices === undefined ? null : fromJSONIntegers(o.indices, 3 * count, P.length / 3, where, 'indices');
+    if (I === null && P.length !== 9 * count) throw new RangeError(`${where}: json.positions must hold 9 numbers a triangle without indices`);
+    return new MeshBVH(nodes, order, count, depth, Float64Array.from(P), I === null ? null : Uint32Array.from(I));
   }
 }
 
@@ -246,7 +248,9 @@ export class BoxBVH extends /*@__PURE__*/ inspectable<BoxBVH>(inspectTree) {
   }
   /** The tree a {@link toJSON} result describes, over a `Float64Array` copy of its boxes. */
   static fromJSON(json: unknown): BoxBVH {
-    return treeFromJSON(json, 'boxes') as BoxBVH;
+    treeFromJSON(json, 'boxes');
+    const { nodes, order, count, depth, json: o } = TREE_JSON;
+    return new BoxBVH(nodes, order, count, depth, Float64Array.from(fromJSONNumbers(o.boxes, 6 * count, 'BoxBVH.fromJSON', 'boxes')));
   }
 }
 
