@@ -330,6 +330,7 @@ interface Build {
   info: Uint32Array;
   used: number;
   depth: number;
+  max: number; // 2·count − 1, the most nodes a tree of count primitives has
   sah: boolean;
   leaf: number;
 }
@@ -346,7 +347,6 @@ function halfArea(x0: number, y0: number, z0: number, x1: number, y1: number, z1
 }
 
 function buildTree(B: Build, count: number): void {
-  // the node array holds at most 2·count − 1 nodes
   const so = boundsAt(0, 0);
   nodeBounds(B.order, B.boxes, B.cent, 0, count, so);
   buildNode(B, 0, count, 0, so);
@@ -443,6 +443,7 @@ function binAxis(order: Uint32Array, bx: Float32Array, c: Float32Array, start: n
 
 function buildNode(B: Build, start: number, end: number, level: number, so: number): number {
   const node = B.used++;
+  if (8 * node + 8 > B.nodes.length) growNodes(B);
   const f = B.nodes, u = B.info, order = B.order, c = B.cent;
   if (level > B.depth) B.depth = level;
   const sl = boundsAt(level + 1, 0), sr = boundsAt(level + 1, 1);
@@ -489,8 +490,9 @@ function buildNode(B: Build, start: number, end: number, level: number, so: numb
   }
   if (!ready) { nodeBounds(order, B.boxes, c, start, split, sl); nodeBounds(order, B.boxes, c, split, end, sr); }
   buildNode(B, start, split, level + 1, sl);
-  u[o + 6] = buildNode(B, split, end, level + 1, sr);
-  u[o + 7] = axis;
+  const right = buildNode(B, split, end, level + 1, sr);
+  // the children may have grown the node array: write through its current view
+  B.info[o + 6] = right; B.info[o + 7] = axis;
   return node;
 }
 
@@ -555,11 +557,19 @@ function finish(B: Build): { nodes: Float32Array; depth: number } {
   return { nodes: B.nodes.slice(0, 8 * B.used), depth: B.depth };
 }
 
+/** Grows the node array by half (a tree has at most 2·count − 1 nodes; most have far fewer). */
+function growNodes(B: Build): void {
+  const nodes = new Float32Array(8 * Math.min(B.max, Math.ceil(1.5 * (B.nodes.length / 8)) + 1));
+  nodes.set(B.nodes);
+  B.nodes = nodes; B.info = uintView(nodes);
+}
+
 function newBuild(count: number, sah: boolean, leaf: number): Build {
-  const nodes = new Float32Array(8 * Math.max(1, 2 * count - 1));
+  // room for count nodes first (leaves of about two primitives), grown on demand up to 2·count − 1
+  const nodes = new Float32Array(8 * Math.max(1, count));
   const order = new Uint32Array(count);
   for (let i = 0; i < count; i++) order[i] = i;
-  return { boxes: new Float32Array(6 * count), cent: new Float32Array(3 * count), order, nodes, info: uintView(nodes), used: 0, depth: 0, sah, leaf };
+  return { boxes: new Float32Array(6 * count), cent: new Float32Array(3 * count), order, nodes, info: uintView(nodes), used: 0, depth: 0, max: Math.max(1, 2 * count - 1), sah, leaf };
 }
 
 /** The outward-rounded float32 box of triangle `i` into `out` at `6 · j`. */
