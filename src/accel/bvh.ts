@@ -354,7 +354,7 @@ function buildTree(B: Build, count: number): void {
 
 // The bounds of the nodes waiting to be built, a level's left and right child: of the node's
 // primitives (0–5) and of their centroids (6–11), 12 a node. A node gets them from its parent's
-// split (an SAH partition sums them as it goes), so a binned node spends no pass on its bounds.
+// split (an SAH split from its bins and its partition), so a binned node spends no pass on them.
 let LV = /*@__PURE__*/ new Float64Array(24 * 64);
 function boundsAt(level: number, side: number): number {
   const so = 12 * (2 * level + side);
@@ -499,40 +499,46 @@ function buildNode(B: Build, start: number, end: number, level: number, so: numb
 
 /**
  * Reorders order[start, end) so the primitives whose centroid falls in a bin below `bin` come
- * first, summing each side's bounds (boxes and centroids) into LV at `sl`, `sr`; returns the split.
+ * first, summing each side's centroid bounds as it goes, and its box from its bins', into LV at
+ * `sl`, `sr`; returns the split.
  */
 function partitionBins(order: Uint32Array, bx: Float32Array, c: Float32Array, axis: number, start: number, end: number, lo: number, scale: number, nb: number, bin: number, sl: number, sr: number): number {
   let ax0 = Infinity, ay0 = Infinity, az0 = Infinity, ax1 = -Infinity, ay1 = -Infinity, az1 = -Infinity;
   let bx0 = Infinity, by0 = Infinity, bz0 = Infinity, bx1 = -Infinity, by1 = -Infinity, bz1 = -Infinity;
-  let lx0 = Infinity, ly0 = Infinity, lz0 = Infinity, lx1 = -Infinity, ly1 = -Infinity, lz1 = -Infinity;
-  let rx0 = Infinity, ry0 = Infinity, rz0 = Infinity, rx1 = -Infinity, ry1 = -Infinity, rz1 = -Infinity;
   let i = start, j = end - 1;
   while (i <= j) {
-    const p = order[i], q = 3 * p, b = 6 * p;
+    const p = order[i], q = 3 * p;
     const x = c[q], y = c[q + 1], z = c[q + 2];
     let k = (((axis === 0 ? x : axis === 1 ? y : z) - lo) * scale) | 0;
     if (k >= nb) k = nb - 1;
-    const x0 = bx[b], y0 = bx[b + 1], z0 = bx[b + 2], x1 = bx[b + 3], y1 = bx[b + 4], z1 = bx[b + 5];
     if (k < bin) {
       if (x < ax0) ax0 = x; if (x > ax1) ax1 = x;
       if (y < ay0) ay0 = y; if (y > ay1) ay1 = y;
       if (z < az0) az0 = z; if (z > az1) az1 = z;
-      if (x0 < lx0) lx0 = x0; if (y0 < ly0) ly0 = y0; if (z0 < lz0) lz0 = z0;
-      if (x1 > lx1) lx1 = x1; if (y1 > ly1) ly1 = y1; if (z1 > lz1) lz1 = z1;
       i++;
     } else {
       if (x < bx0) bx0 = x; if (x > bx1) bx1 = x;
       if (y < by0) by0 = y; if (y > by1) by1 = y;
       if (z < bz0) bz0 = z; if (z > bz1) bz1 = z;
-      if (x0 < rx0) rx0 = x0; if (y0 < ry0) ry0 = y0; if (z0 < rz0) rz0 = z0;
-      if (x1 > rx1) rx1 = x1; if (y1 > ry1) ry1 = y1; if (z1 > rz1) rz1 = z1;
       order[i] = order[j]; order[j] = p;
       j--;
     }
   }
   const L = LV;
-  L[sl] = lx0; L[sl + 1] = ly0; L[sl + 2] = lz0; L[sl + 3] = lx1; L[sl + 4] = ly1; L[sl + 5] = lz1;
-  L[sr] = rx0; L[sr + 1] = ry0; L[sr + 2] = rz0; L[sr + 3] = rx1; L[sr + 4] = ry1; L[sr + 5] = rz1;
+  // the children's boxes: unions of their bins' boxes (each bin's box is its primitives' union)
+  for (let side = 0; side < 2; side++) {
+    let x0 = Infinity, y0 = Infinity, z0 = Infinity, x1 = -Infinity, y1 = -Infinity, z1 = -Infinity;
+    for (let g = side === 0 ? 0 : 6 * bin, e = side === 0 ? 6 * bin : 6 * nb; g < e; g += 6) {
+      if (BIN_B[g] < x0) x0 = BIN_B[g];
+      if (BIN_B[g + 1] < y0) y0 = BIN_B[g + 1];
+      if (BIN_B[g + 2] < z0) z0 = BIN_B[g + 2];
+      if (BIN_B[g + 3] > x1) x1 = BIN_B[g + 3];
+      if (BIN_B[g + 4] > y1) y1 = BIN_B[g + 4];
+      if (BIN_B[g + 5] > z1) z1 = BIN_B[g + 5];
+    }
+    const d = side === 0 ? sl : sr;
+    L[d] = x0; L[d + 1] = y0; L[d + 2] = z0; L[d + 3] = x1; L[d + 4] = y1; L[d + 5] = z1;
+  }
   L[sl + 6] = ax0; L[sl + 7] = ay0; L[sl + 8] = az0; L[sl + 9] = ax1; L[sl + 10] = ay1; L[sl + 11] = az1;
   L[sr + 6] = bx0; L[sr + 7] = by0; L[sr + 8] = bz0; L[sr + 9] = bx1; L[sr + 10] = by1; L[sr + 11] = bz1;
   return i;
