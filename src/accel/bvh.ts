@@ -468,7 +468,7 @@ function buildNode(B: Build, start: number, end: number, level: number, so: numb
       axis = BEST[1];
       if (axis >= 0) {
         const lo = axis === 0 ? cx0 : axis === 1 ? cy0 : cz0, ext = axis === 0 ? ex : axis === 1 ? ey : ez;
-        split = partitionBins(order, B.boxes, c, axis, start, end, lo, nb / ext, nb, BEST[2], sl, sr);
+        split = partitionBins(order, c, axis, start, end, lo, nb / ext, nb, BEST[2], sl, sr);
         ready = true;
       }
     } else if (n > B.leaf) {
@@ -502,7 +502,7 @@ function buildNode(B: Build, start: number, end: number, level: number, so: numb
  * first, summing each side's centroid bounds as it goes, and its box from its bins', into LV at
  * `sl`, `sr`; returns the split.
  */
-function partitionBins(order: Uint32Array, bx: Float32Array, c: Float32Array, axis: number, start: number, end: number, lo: number, scale: number, nb: number, bin: number, sl: number, sr: number): number {
+function partitionBins(order: Uint32Array, c: Float32Array, axis: number, start: number, end: number, lo: number, scale: number, nb: number, bin: number, sl: number, sr: number): number {
   let ax0 = Infinity, ay0 = Infinity, az0 = Infinity, ax1 = -Infinity, ay1 = -Infinity, az1 = -Infinity;
   let bx0 = Infinity, by0 = Infinity, bz0 = Infinity, bx1 = -Infinity, by1 = -Infinity, bz1 = -Infinity;
   let i = start, j = end - 1;
