@@ -17,10 +17,10 @@
  * scene's extent seen from the origin, plus the origin's size). A triangle that
  * `triangle.intersectRay` hits has a point within that rounding of the ray, at a `t` within it of
  * the reported one, so its grown box meets the ray segment `[−slack, tBest + slack]` and it is never
- * pruned; behind the origin the segment also covers the window in which the triangle test rounds a
- * negative `t` to 0. Leaves call `triangle.intersectRay` itself and keep the smallest `t`, ties to
- * the lowest index. Rays outside the conditions of that argument (a NaN, a zero, tiny or huge
- * direction, `tMax` below 0) take the linear loop, which is the definition of the answer.
+ * pruned (a hit's exact `t` is ≥ 0, so the slack is all the walk needs behind the origin). Leaves
+ * call `triangle.intersectRay` itself and keep the smallest `t`, ties to the lowest index. Rays
+ * outside the conditions of that argument (a NaN, a zero, tiny or huge direction, `tMax` below 0)
+ * take the linear loop, which is the definition of the answer.
  *
  * Culling: a node outside a plane by twice `frustum.intersectsAABB`'s pad has every box inside it
  * outside by the single pad (the p-vertex products and sums are monotone in the corner, rounding
@@ -30,7 +30,8 @@
  * its boxes'), so boxes come out in nondecreasing `tEnter`.
  */
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
-import { checkCount } from '../core/validate.js';
+import { checkCount, checkFloat32 } from '../core/validate.js';
+import { formatNumber, fromJSONNumbers, inspectable, jsonObject, toJSONNumbers, type JSONNumber } from '../core/serialize.js';
 import type { RayLike } from '../geometry/ray.js';
 import type { FrustumLike } from '../geometry/frustum.js';
 import { intersectsAABB } from '../geometry/frustum.js';
@@ -61,7 +62,6 @@ const MARGIN = 2 ** -36;
 const MARGIN_FLOOR = 1e-300;
 // Beyond these direction sizes the triangle test's shear is no longer within a few ulps: linear loop.
 const D_SMALL = 2 ** -500, D_LARGE = 2 ** 500;
-const NEAR_MARGIN = 2 ** -40;
 
 // --- Outward rounding to float32 -------------------------------------------------------------
 
@@ -90,8 +90,92 @@ function up32(x: number): number {
 
 // --- The trees --------------------------------------------------------------------------------
 
-/** A hierarchy over the triangles of an indexed mesh ({@link fromTriangles}). */
-export class MeshBVH {
+/** The JSON form of a tree: its node boxes and links, leaf order, and the primitives it refers to. */
+export interface BVHJSON {
+  kind: 'mesh' | 'boxes';
+  count: number;
+  depth: number;
+  /** 6 numbers a node (its box). */
+  bounds: JSONNumber[];
+  /** 2 integers a node (the two uint32 words). */
+  links: number[];
+  order: number[];
+  positions?: JSONNumber[];
+  indices?: number[] | null;
+  boxes?: JSONNumber[];
+}
+
+function inspectTree(this: MeshBVH | BoxBVH): string {
+  const f = this.nodes, n = f.length / 8;
+  const what = this.kind === 'mesh' ? (this.count === 1 ? 'triangle' : 'triangles') : this.count === 1 ? 'box' : 'boxes';
+  const box = this.count === 0 ? 'empty' : `[${[0, 1, 2].map((k) => formatNumber(f[k])).join(', ')}] … [${[3, 4, 5].map((k) => formatNumber(f[k])).join(', ')}]`;
+  return `${this.kind === 'mesh' ? 'MeshBVH' : 'BoxBVH'} { ${this.count} ${what}, ${n} ${n === 1 ? 'node' : 'nodes'}, depth ${this.depth}, root: ${box} }`;
+}
+
+/** The JSON of a tree (see {@link BVHJSON}); the primitives as `toJSONNumbers` writes them, bit for bit. */
+function treeJSON(t: MeshBVH | BoxBVH): BVHJSON {
+  const f = t.nodes, u = t.nodeInfo, n = f.length / 8;
+  const bounds: JSONNumber[] = new Array(6 * n), links: number[] = new Array(2 * n);
+  for (let i = 0; i < n; i++) {
+    for (let k = 0; k < 6; k++) bounds[6 * i + k] = toJSONNumbers(f.subarray(8 * i + k, 8 * i + k + 1), 1)[0];
+    links[2 * i] = u[8 * i + 6]; links[2 * i + 1] = u[8 * i + 7];
+  }
+  const json: BVHJSON = { kind: t.kind, count: t.count, depth: t.depth, bounds, links, order: Array.from(t.order) };
+  if (t.kind === 'mesh') {
+    json.positions = toJSONNumbers(t.positions, t.positions.length);
+    json.indices = t.indices === null ? null : Array.from(t.indices);
+  } else {
+    json.boxes = toJSONNumbers(t.boxes, 6 * t.count);
+  }
+  return json;
+}
+
+/**
+ * The nodes and order a {@link BVHJSON} describes, into TREE_JSON. Checks the shape and every link
+ * (children after their parent, leaf ranges and `order` within the primitives), not the bounds:
+ * `TypeError`/`RangeError`. Each class reads its primitives (so neither class ships the other).
+ */
+const TREE_JSON: { nodes: Float32Array; order: Uint32Array; count: number; depth: number; json: Record<string, unknown> } = { nodes: /*@__PURE__*/ new Float32Array(0), order: /*@__PURE__*/ new Uint32Array(0), count: 0, depth: 0, json: {} };
+function treeFromJSON(json: unknown, kind: 'mesh' | 'boxes'): void {
+  const where = kind === 'mesh' ? 'MeshBVH.fromJSON' : 'BoxBVH.fromJSON';
+  const o = jsonObject(json, where);
+  if (o.kind !== kind) throw new RangeError(`${where}: json.kind must be '${kind}', got ${String(o.kind)}`);
+  const count = o.count, depth = o.depth;
+  if (typeof count !== 'number' || !Number.isInteger(count) || count < 0) throw new RangeError(`${where}: json.count must be a non-negative integer, got ${String(count)}`);
+  if (typeof depth !== 'number' || !Number.isInteger(depth) || depth < 0) throw new RangeError(`${where}: json.depth must be a non-negative integer, got ${String(depth)}`);
+  const links = o.links;
+  if (!Array.isArray(links) || links.length === 0 || links.length % 2 !== 0) throw new TypeError(`${where}: json.links must be an array of 2 integers a node`);
+  const n = links.length / 2;
+  const nodes = new Float32Array(8 * n), u = uintView(nodes);
+  const b = fromJSONNumbers(o.bounds, 6 * n, where, 'bounds');
+  const order = new Uint32Array(fromJSONIntegers(o.order, count, count, where, 'order'));
+  for (let i = 0; i < n; i++) {
+    for (let k = 0; k < 6; k++) nodes[8 * i + k] = b[6 * i + k];
+    const a = links[2 * i], w = links[2 * i + 1];
+    if (!Number.isInteger(a) || !Number.isInteger(w) || a < 0 || w < 0 || a > 0xffffffff || w > 0xffffffff) throw new RangeError(`${where}: json.links[${2 * i}..${2 * i + 1}] must be uint32 integers`);
+    const leaf = (w & LEAF) !== 0;
+    if (leaf ? a + (w & 0x7fffffff) > count : i + 1 >= n || a <= i + 1 || a >= n || w > 2) throw new RangeError(`${where}: json.links[${2 * i}..${2 * i + 1}] must be a leaf range within count or children after node ${i}`);
+    u[8 * i + 6] = a; u[8 * i + 7] = w;
+  }
+  TREE_JSON.nodes = nodes; TREE_JSON.order = order; TREE_JSON.count = count; TREE_JSON.depth = depth; TREE_JSON.json = o;
+}
+
+function fromJSONIntegers(json: unknown, n: number, below: number, where: string, name: string): number[] {
+  if (!Array.isArray(json)) throw new TypeError(`${where}: json.${name} must be an array of ${n} integers, got ${json === null ? 'null' : typeof json}`);
+  if (json.length !== n) throw new RangeError(`${where}: json.${name} must have ${n} entries, got ${json.length}`);
+  for (let i = 0; i < n; i++) {
+    const v = json[i];
+    if (typeof v !== 'number' || !Number.isInteger(v) || v < 0 || v >= below) throw new RangeError(`${where}: json.${name}[${i}] must be an integer in [0, ${below}), got ${String(v)}`);
+  }
+  return json as number[];
+}
+
+/**
+ * A hierarchy over the triangles of an indexed mesh ({@link fromTriangles}; the constructor takes
+ * the arrays of {@link BVHData} as they are). `clone()` copies the tree, not the mesh; `toJSON()`
+ * also writes the positions and indices it refers to, so `fromJSON` stands alone.
+ */
+export class MeshBVH extends /*@__PURE__*/ inspectable<MeshBVH>(inspectTree) {
   readonly kind = 'mesh' as const;
   /** 8 floats a node (see the module header). */
   nodes: Float32Array;
@@ -108,13 +192,33 @@ export class MeshBVH {
   /** The uint32 view of `nodes`' buffer (child and leaf words). */
   nodeInfo: Uint32Array;
   constructor(nodes: Float32Array, order: Uint32Array, count: number, depth: number, positions: ReadonlyNumArray, indices: ReadonlyNumArray | null) {
+    super();
     this.nodes = nodes; this.nodeInfo = uintView(nodes); this.order = order; this.count = count; this.depth = depth;
     this.positions = positions; this.indices = indices;
   }
+  /** An equal tree (copied nodes and order) over the same positions and indices. */
+  clone(): MeshBVH {
+    return new MeshBVH(this.nodes.slice(), this.order.slice(), this.count, this.depth, this.positions, this.indices);
+  }
+  /** The tree as JSON, bit for bit (see {@link BVHJSON}), with the positions and indices. */
+  toJSON(): BVHJSON {
+    return treeJSON(this);
+  }
+  /** The tree a {@link toJSON} result describes, over a `Float64Array` copy of its positions. */
+  static fromJSON(json: unknown): MeshBVH {
+    const where = 'MeshBVH.fromJSON';
+    treeFromJSON(json, 'mesh');
+    const { nodes, order, count, depth, json: o } = TREE_JSON;
+    const P = fromJSONNumbers(o.positions, Array.isArray(o.positions) ? o.positions.length : 0, where, 'positions');
+    if (P.length % 3 !== 0) throw new RangeError(`${where}: json.positions length must be a multiple of 3, got ${P.length}`);
+    const I = o.indices === null || o.indices === undefined ? null : fromJSONIntegers(o.indices, 3 * count, P.length / 3, where, 'indices');
+    if (I === null && P.length !== 9 * count) throw new RangeError(`${where}: json.positions must hold 9 numbers a triangle without indices`);
+    return new MeshBVH(nodes, order, count, depth, Float64Array.from(P), I === null ? null : Uint32Array.from(I));
+  }
 }
 
-/** A hierarchy over packed boxes ({@link fromBoxes}). */
-export class BoxBVH {
+/** A hierarchy over packed boxes ({@link fromBoxes}); `clone`, `toJSON`, `fromJSON` as {@link MeshBVH}'s. */
+export class BoxBVH extends /*@__PURE__*/ inspectable<BoxBVH>(inspectTree) {
   readonly kind = 'boxes' as const;
   /** 8 floats a node (see the module header). */
   nodes: Float32Array;
@@ -131,8 +235,23 @@ export class BoxBVH {
   /** Some non-empty box has an infinite coordinate (culling then decides outside nodes box by box). */
   unbounded: boolean;
   constructor(nodes: Float32Array, order: Uint32Array, count: number, depth: number, boxes: ReadonlyNumArray) {
+    super();
     this.nodes = nodes; this.nodeInfo = uintView(nodes); this.order = order; this.count = count; this.depth = depth; this.boxes = boxes;
     this.unbounded = unbounded(boxes, count);
+  }
+  /** An equal tree (copied nodes and order) over the same boxes. */
+  clone(): BoxBVH {
+    return new BoxBVH(this.nodes.slice(), this.order.slice(), this.count, this.depth, this.boxes);
+  }
+  /** The tree as JSON, bit for bit (see {@link BVHJSON}), with the boxes. */
+  toJSON(): BVHJSON {
+    return treeJSON(this);
+  }
+  /** The tree a {@link toJSON} result describes, over a `Float64Array` copy of its boxes. */
+  static fromJSON(json: unknown): BoxBVH {
+    treeFromJSON(json, 'boxes');
+    const { nodes, order, count, depth, json: o } = TREE_JSON;
+    return new BoxBVH(nodes, order, count, depth, Float64Array.from(fromJSONNumbers(o.boxes, 6 * count, 'BoxBVH.fromJSON', 'boxes')));
   }
 }
 
@@ -151,19 +270,37 @@ function uintView(nodes: Float32Array): Uint32Array {
 
 // --- Validation ---------------------------------------------------------------------------------
 
+/** An array-like as it is (the tree refers to it); another iterable (a Set, a generator) read once into a Float64Array. */
 function checkArray(where: string, name: string, value: unknown): ArrayLike<unknown> {
-  if (value === null || typeof value !== 'object' || typeof (value as ArrayLike<unknown>).length !== 'number') {
-    throw new TypeError(`${where}: ${name} must be an array-like of numbers, got ${value === null ? 'null' : typeof value}`);
+  if (value !== null && typeof value === 'object') {
+    if (typeof (value as ArrayLike<unknown>).length === 'number') return value as ArrayLike<unknown>;
+    if (Symbol.iterator in value) {
+      const a = Array.from(value as Iterable<unknown>);
+      for (let i = 0; i < a.length; i++) if (typeof a[i] !== 'number') throw new TypeError(`${where}: ${name}[${i}] must be a number, got ${typeof a[i]}`);
+      return Float64Array.from(a as number[]);
+    }
   }
-  return value as ArrayLike<unknown>;
+  throw new TypeError(`${where}: ${name} must be an array-like or iterable of numbers, got ${value === null ? 'null' : typeof value}`);
 }
 
+/** The library's input rule on `n` entries: a non-number or NaN (or ±Infinity unless allowed) a TypeError, beyond float32 a RangeError. */
 function checkFinite(where: string, name: string, a: ArrayLike<unknown>, n: number, allowInfinite = false): void {
+  if (a instanceof Float32Array) {
+    // float32 values: only NaN (and ±Infinity unless allowed) can fail, found by the loop below
+    let ok = true;
+    if (allowInfinite) { for (let i = 0; i < n; i++) if (a[i] !== a[i]) { ok = false; break; } } else { for (let i = 0; i < n; i++) if (a[i] - a[i] !== 0) { ok = false; break; } }
+    if (ok) return;
+  }
   const typed = ArrayBuffer.isView(a);
   for (let i = 0; i < n; i++) {
-    const v = a[i];
-    if (!typed && typeof v !== 'number') throw new TypeError(`${where}: ${name}[${i}] must be a number, got ${typeof v}`);
-    if (allowInfinite ? v !== v : !Number.isFinite(v as number)) throw new RangeError(`${where}: ${name}[${i}] must be ${allowInfinite ? 'a number, not NaN' : 'finite'}, got ${String(v)}`);
+    const v = a[i] as number;
+    // values within float32's finite range pass without a call (fround of NaN, ±Infinity or a value beyond is not finite)
+    const g = Math.fround(v);
+    if ((typed || typeof v === 'number') && g - g === 0) continue;
+    if (typeof v !== 'number' || v !== v || (!allowInfinite && (v === Infinity || v === -Infinity))) {
+      throw new TypeError(`${where}: ${name}[${i}] must be a ${allowInfinite ? '' : 'finite '}number, got ${typeof v === 'number' ? v : typeof v}`);
+    }
+    checkFloat32(v, where, `${name}[${i}]`);
   }
 }
 
@@ -187,13 +324,14 @@ const BINS = 16;
 const SAH_MIN = 16;
 
 interface Build {
-  boxes: Float32Array; // per slot of `order`, its primitive's outward-rounded float32 bounds (moved with it)
-  cent: Float32Array; // per slot, its primitive's float32 centroid
-  order: Uint32Array;
+  boxes: Float32Array; // per primitive, its outward-rounded float32 bounds
+  cent: Float32Array; // per primitive, its float32 centroid
+  order: Uint32Array; // the tree's own order, partitioned in place (boxes and centroids read through it)
   nodes: Float32Array;
   info: Uint32Array;
   used: number;
   depth: number;
+  max: number; // 2·count − 1, the most nodes a tree of count primitives has
   sah: boolean;
   leaf: number;
 }
@@ -210,17 +348,27 @@ function halfArea(x0: number, y0: number, z0: number, x1: number, y1: number, z1
 }
 
 function buildTree(B: Build, count: number): void {
-  // the node array holds at most 2·count − 1 nodes
-  buildNode(B, 0, count, 0);
+  const so = boundsAt(0, 0);
+  nodeBounds(B.order, B.boxes, B.cent, 0, count, so);
+  buildNode(B, 0, count, 0, so);
 }
 
-// Bounds of a node's primitives (NB[0..5]) and of their centroids (NB[6..11]).
-const NB = /*@__PURE__*/ new Float64Array(12);
-function nodeBounds(bx: Float32Array, c: Float32Array, start: number, end: number): void {
+// The bounds of the nodes waiting to be built, a level's left and right child: of the node's
+// primitives (0–5) and of their centroids (6–11), 12 a node. A node gets them from its parent's
+// split (an SAH split from its bins and its partition), so a binned node spends no pass on them.
+let LV = /*@__PURE__*/ new Float64Array(24 * 64);
+function boundsAt(level: number, side: number): number {
+  const so = 12 * (2 * level + side);
+  if (so + 12 > LV.length) { const l = new Float64Array(2 * (so + 12)); l.set(LV); LV = l; }
+  return so;
+}
+
+/** Bounds of the primitives of order[start, end): of their boxes and of their centroids, into LV at `so`. */
+function nodeBounds(order: Uint32Array, bx: Float32Array, c: Float32Array, start: number, end: number, so: number): void {
   let x0 = Infinity, y0 = Infinity, z0 = Infinity, x1 = -Infinity, y1 = -Infinity, z1 = -Infinity;
   let cx0 = Infinity, cy0 = Infinity, cz0 = Infinity, cx1 = -Infinity, cy1 = -Infinity, cz1 = -Infinity;
   for (let k = start; k < end; k++) {
-    const b = 6 * k, q = 3 * k;
+    const p = order[k], b = 6 * p, q = 3 * p;
     let v = bx[b];
     if (v < x0) x0 = v;
     v = bx[b + 1]; if (v < y0) y0 = v;
@@ -232,15 +380,16 @@ function nodeBounds(bx: Float32Array, c: Float32Array, start: number, end: numbe
     v = c[q + 1]; if (v < cy0) cy0 = v; if (v > cy1) cy1 = v;
     v = c[q + 2]; if (v < cz0) cz0 = v; if (v > cz1) cz1 = v;
   }
-  NB[0] = x0; NB[1] = y0; NB[2] = z0; NB[3] = x1; NB[4] = y1; NB[5] = z1;
-  NB[6] = cx0; NB[7] = cy0; NB[8] = cz0; NB[9] = cx1; NB[10] = cy1; NB[11] = cz1;
+  const L = LV;
+  L[so] = x0; L[so + 1] = y0; L[so + 2] = z0; L[so + 3] = x1; L[so + 4] = y1; L[so + 5] = z1;
+  L[so + 6] = cx0; L[so + 7] = cy0; L[so + 8] = cz0; L[so + 9] = cx1; L[so + 10] = cy1; L[so + 11] = cz1;
 }
 
 // The best split found so far by binAxis: cost, axis, bin.
 const BEST = /*@__PURE__*/ new Float64Array(3); // cost, axis, bin
 
-/** Bins the centroids of slots [start, end) along `a` into `nb` bins and keeps the cheapest SAH split. */
-function binAxis(bx: Float32Array, c: Float32Array, start: number, end: number, a: number, lo: number, scale: number, nb: number): void {
+/** Bins the centroids of order[start, end) along `a` into `nb` bins and keeps the cheapest SAH split. */
+function binAxis(order: Uint32Array, bx: Float32Array, c: Float32Array, start: number, end: number, a: number, lo: number, scale: number, nb: number): void {
   const n = end - start;
   for (let i = 0; i < nb; i++) {
     BIN_N[i] = 0;
@@ -248,18 +397,20 @@ function binAxis(bx: Float32Array, c: Float32Array, start: number, end: number, 
     BIN_B[g] = Infinity; BIN_B[g + 1] = Infinity; BIN_B[g + 2] = Infinity;
     BIN_B[g + 3] = -Infinity; BIN_B[g + 4] = -Infinity; BIN_B[g + 5] = -Infinity;
   }
+  const N = BIN_N, G = BIN_B;
   for (let k = start; k < end; k++) {
-    let i = ((c[3 * k + a] - lo) * scale) | 0;
+    const p = order[k];
+    let i = ((c[3 * p + a] - lo) * scale) | 0;
     if (i >= nb) i = nb - 1;
-    BIN_N[i]++;
-    const b = 6 * k, g = 6 * i;
+    N[i]++;
+    const b = 6 * p, g = 6 * i;
     let v = bx[b];
-    if (v < BIN_B[g]) BIN_B[g] = v;
-    v = bx[b + 1]; if (v < BIN_B[g + 1]) BIN_B[g + 1] = v;
-    v = bx[b + 2]; if (v < BIN_B[g + 2]) BIN_B[g + 2] = v;
-    v = bx[b + 3]; if (v > BIN_B[g + 3]) BIN_B[g + 3] = v;
-    v = bx[b + 4]; if (v > BIN_B[g + 4]) BIN_B[g + 4] = v;
-    v = bx[b + 5]; if (v > BIN_B[g + 5]) BIN_B[g + 5] = v;
+    if (v < G[g]) G[g] = v;
+    v = bx[b + 1]; if (v < G[g + 1]) G[g + 1] = v;
+    v = bx[b + 2]; if (v < G[g + 2]) G[g + 2] = v;
+    v = bx[b + 3]; if (v > G[g + 3]) G[g + 3] = v;
+    v = bx[b + 4]; if (v > G[g + 4]) G[g + 4] = v;
+    v = bx[b + 5]; if (v > G[g + 5]) G[g + 5] = v;
   }
   // sweep from the right: area and count of bins i … nb − 1
   let rx0 = Infinity, ry0 = Infinity, rz0 = Infinity, rx1 = -Infinity, ry1 = -Infinity, rz1 = -Infinity, rn = 0;
@@ -291,90 +442,121 @@ function binAxis(bx: Float32Array, c: Float32Array, start: number, end: number, 
   }
 }
 
-function buildNode(B: Build, start: number, end: number, level: number): number {
+function buildNode(B: Build, start: number, end: number, level: number, so: number): number {
   const node = B.used++;
+  if (8 * node + 8 > B.nodes.length) growNodes(B);
   const f = B.nodes, u = B.info, order = B.order, c = B.cent;
   if (level > B.depth) B.depth = level;
-  nodeBounds(B.boxes, c, start, end);
+  const sl = boundsAt(level + 1, 0), sr = boundsAt(level + 1, 1);
+  const L = LV;
   const o = 8 * node;
-  f[o] = NB[0]; f[o + 1] = NB[1]; f[o + 2] = NB[2]; f[o + 3] = NB[3]; f[o + 4] = NB[4]; f[o + 5] = NB[5];
+  f[o] = L[so]; f[o + 1] = L[so + 1]; f[o + 2] = L[so + 2]; f[o + 3] = L[so + 3]; f[o + 4] = L[so + 4]; f[o + 5] = L[so + 5];
   const n = end - start;
-  const ex = NB[9] - NB[6], ey = NB[10] - NB[7], ez = NB[11] - NB[8];
-  let axis = -1, split = 0;
+  const ex = L[so + 9] - L[so + 6], ey = L[so + 10] - L[so + 7], ez = L[so + 11] - L[so + 8];
+  let axis = -1, split = 0, ready = false;
   if (n > 1 && (ex > 0 || ey > 0 || ez > 0)) {
     if (B.sah && n > SAH_MIN) {
       // binned SAH (Wald 2007): cost A_l·N_l + A_r·N_r against the leaf's A·(N − 1)
-      BEST[0] = n <= B.leaf ? halfArea(NB[0], NB[1], NB[2], NB[3], NB[4], NB[5]) * (n - 1) : Infinity;
+      BEST[0] = n <= B.leaf ? halfArea(L[so], L[so + 1], L[so + 2], L[so + 3], L[so + 4], L[so + 5]) * (n - 1) : Infinity;
       BEST[1] = -1; BEST[2] = 0;
       // fewer bins for few primitives (the per-node constant cost dominates the small nodes)
       const nb = n < BINS ? (n < 4 ? 4 : n) : BINS;
-      const cx0 = NB[6], cy0 = NB[7], cz0 = NB[8];
+      const cx0 = L[so + 6], cy0 = L[so + 7], cz0 = L[so + 8];
       // along the longest centroid extent only (three axes cost three times the build for a
       // few percent of SAH cost; bench/bvh.ts reports both strategies' SAH cost)
       const a = ex >= ey ? (ex >= ez ? 0 : 2) : ey >= ez ? 1 : 2;
-      binAxis(B.boxes, c, start, end, a, a === 0 ? cx0 : a === 1 ? cy0 : cz0, nb / (a === 0 ? ex : a === 1 ? ey : ez), nb);
+      binAxis(order, B.boxes, c, start, end, a, a === 0 ? cx0 : a === 1 ? cy0 : cz0, nb / (a === 0 ? ex : a === 1 ? ey : ez), nb);
       axis = BEST[1];
       if (axis >= 0) {
         const lo = axis === 0 ? cx0 : axis === 1 ? cy0 : cz0, ext = axis === 0 ? ex : axis === 1 ? ey : ez;
-        split = partitionBins(order, B.boxes, c, axis, start, end, lo, nb / ext, nb, BEST[2]);
+        split = partitionBins(order, c, axis, start, end, lo, nb / ext, nb, BEST[2], sl, sr);
+        ready = true;
       }
     } else if (n > B.leaf) {
       // centre split: the middle of the longest centroid extent
       axis = ex >= ey ? (ex >= ez ? 0 : 2) : ey >= ez ? 1 : 2;
-      const mid = axis === 0 ? NB[6] + ex / 2 : axis === 1 ? NB[7] + ey / 2 : NB[8] + ez / 2;
-      split = partitionBelow(order, B.boxes, c, axis, start, end, mid);
+      const mid = axis === 0 ? L[so + 6] + ex / 2 : axis === 1 ? L[so + 7] + ey / 2 : L[so + 8] + ez / 2;
+      split = partitionBelow(order, B.boxes, c, axis, start, end, mid, sl, sr);
+      ready = true;
     }
   }
   if (n > B.leaf && (axis < 0 || split <= start || split >= end)) {
     // equal centroids (or no split that separates them): halve the range
     axis = axis < 0 ? 0 : axis; split = start + (n >> 1);
+    ready = false;
   }
   if (axis < 0 || split <= start || split >= end) {
     u[o + 6] = start; u[o + 7] = (LEAF | n) >>> 0;
     return node;
   }
-  buildNode(B, start, split, level + 1);
-  u[o + 6] = buildNode(B, split, end, level + 1);
-  u[o + 7] = axis;
+  if (!ready) { nodeBounds(order, B.boxes, c, start, split, sl); nodeBounds(order, B.boxes, c, split, end, sr); }
+  buildNode(B, start, split, level + 1, sl);
+  const right = buildNode(B, split, end, level + 1, sr);
+  // the children may have grown the node array: write through its current view
+  B.info[o + 6] = right; B.info[o + 7] = axis;
   return node;
 }
 
-/** Swaps slots i and j of the build: the primitive index, its box and its centroid. */
-function swapSlots(order: Uint32Array, bx: Float32Array, c: Float32Array, i: number, j: number): void {
-  const t = order[i]; order[i] = order[j]; order[j] = t;
-  let x: number;
-  const a = 6 * i, b = 6 * j;
-  x = bx[a]; bx[a] = bx[b]; bx[b] = x;
-  x = bx[a + 1]; bx[a + 1] = bx[b + 1]; bx[b + 1] = x;
-  x = bx[a + 2]; bx[a + 2] = bx[b + 2]; bx[b + 2] = x;
-  x = bx[a + 3]; bx[a + 3] = bx[b + 3]; bx[b + 3] = x;
-  x = bx[a + 4]; bx[a + 4] = bx[b + 4]; bx[b + 4] = x;
-  x = bx[a + 5]; bx[a + 5] = bx[b + 5]; bx[b + 5] = x;
-  const p = 3 * i, q = 3 * j;
-  x = c[p]; c[p] = c[q]; c[q] = x;
-  x = c[p + 1]; c[p + 1] = c[q + 1]; c[q + 1] = x;
-  x = c[p + 2]; c[p + 2] = c[q + 2]; c[q + 2] = x;
-}
 
-/** Reorders slots [start, end) so those whose centroid falls in a bin below `bin` come first; returns the split. */
-function partitionBins(order: Uint32Array, bx: Float32Array, c: Float32Array, axis: number, start: number, end: number, lo: number, scale: number, nb: number, bin: number): number {
+/**
+ * Reorders order[start, end) so the primitives whose centroid falls in a bin below `bin` come
+ * first, summing each side's centroid bounds as it goes, and its box from its bins', into LV at
+ * `sl`, `sr`; returns the split.
+ */
+function partitionBins(order: Uint32Array, c: Float32Array, axis: number, start: number, end: number, lo: number, scale: number, nb: number, bin: number, sl: number, sr: number): number {
+  let ax0 = Infinity, ay0 = Infinity, az0 = Infinity, ax1 = -Infinity, ay1 = -Infinity, az1 = -Infinity;
+  let bx0 = Infinity, by0 = Infinity, bz0 = Infinity, bx1 = -Infinity, by1 = -Infinity, bz1 = -Infinity;
   let i = start, j = end - 1;
   while (i <= j) {
-    let k = ((c[3 * i + axis] - lo) * scale) | 0;
+    const p = order[i], q = 3 * p;
+    const x = c[q], y = c[q + 1], z = c[q + 2];
+    let k = (((axis === 0 ? x : axis === 1 ? y : z) - lo) * scale) | 0;
     if (k >= nb) k = nb - 1;
-    if (k < bin) i++;
-    else { swapSlots(order, bx, c, i, j); j--; }
+    if (k < bin) {
+      if (x < ax0) ax0 = x; if (x > ax1) ax1 = x;
+      if (y < ay0) ay0 = y; if (y > ay1) ay1 = y;
+      if (z < az0) az0 = z; if (z > az1) az1 = z;
+      i++;
+    } else {
+      if (x < bx0) bx0 = x; if (x > bx1) bx1 = x;
+      if (y < by0) by0 = y; if (y > by1) by1 = y;
+      if (z < bz0) bz0 = z; if (z > bz1) bz1 = z;
+      order[i] = order[j]; order[j] = p;
+      j--;
+    }
   }
+  const L = LV;
+  // the children's boxes: unions of their bins' boxes (each bin's box is its primitives' union)
+  for (let side = 0; side < 2; side++) {
+    let x0 = Infinity, y0 = Infinity, z0 = Infinity, x1 = -Infinity, y1 = -Infinity, z1 = -Infinity;
+    for (let g = side === 0 ? 0 : 6 * bin, e = side === 0 ? 6 * bin : 6 * nb; g < e; g += 6) {
+      if (BIN_B[g] < x0) x0 = BIN_B[g];
+      if (BIN_B[g + 1] < y0) y0 = BIN_B[g + 1];
+      if (BIN_B[g + 2] < z0) z0 = BIN_B[g + 2];
+      if (BIN_B[g + 3] > x1) x1 = BIN_B[g + 3];
+      if (BIN_B[g + 4] > y1) y1 = BIN_B[g + 4];
+      if (BIN_B[g + 5] > z1) z1 = BIN_B[g + 5];
+    }
+    const d = side === 0 ? sl : sr;
+    L[d] = x0; L[d + 1] = y0; L[d + 2] = z0; L[d + 3] = x1; L[d + 4] = y1; L[d + 5] = z1;
+  }
+  L[sl + 6] = ax0; L[sl + 7] = ay0; L[sl + 8] = az0; L[sl + 9] = ax1; L[sl + 10] = ay1; L[sl + 11] = az1;
+  L[sr + 6] = bx0; L[sr + 7] = by0; L[sr + 8] = bz0; L[sr + 9] = bx1; L[sr + 10] = by1; L[sr + 11] = bz1;
   return i;
 }
 
-/** Reorders slots [start, end) so those whose centroid coordinate is below `mid` come first. */
-function partitionBelow(order: Uint32Array, bx: Float32Array, c: Float32Array, axis: number, start: number, end: number, mid: number): number {
+/**
+ * Reorders order[start, end) so the primitives whose centroid coordinate is below `mid` come first, then
+ * sums each side's bounds into LV at `sl`, `sr` (a pass over small nodes only in an SAH build).
+ */
+function partitionBelow(order: Uint32Array, bx: Float32Array, c: Float32Array, axis: number, start: number, end: number, mid: number, sl: number, sr: number): number {
   let i = start, j = end - 1;
   while (i <= j) {
-    if (c[3 * i + axis] < mid) i++;
-    else { swapSlots(order, bx, c, i, j); j--; }
+    const p = order[i];
+    if (c[3 * p + axis] < mid) i++;
+    else { order[i] = order[j]; order[j] = p; j--; }
   }
+  nodeBounds(order, bx, c, start, i, sl); nodeBounds(order, bx, c, i, end, sr);
   return i;
 }
 
@@ -382,11 +564,19 @@ function finish(B: Build): { nodes: Float32Array; depth: number } {
   return { nodes: B.nodes.slice(0, 8 * B.used), depth: B.depth };
 }
 
+/** Grows the node array by half (a tree has at most 2·count − 1 nodes; most have far fewer). */
+function growNodes(B: Build): void {
+  const nodes = new Float32Array(8 * Math.min(B.max, Math.ceil(1.5 * (B.nodes.length / 8)) + 1));
+  nodes.set(B.nodes);
+  B.nodes = nodes; B.info = uintView(nodes);
+}
+
 function newBuild(count: number, sah: boolean, leaf: number): Build {
-  const nodes = new Float32Array(8 * Math.max(1, 2 * count - 1));
+  // room for count nodes first (leaves of about two primitives), grown on demand up to 2·count − 1
+  const nodes = new Float32Array(8 * Math.max(1, count));
   const order = new Uint32Array(count);
   for (let i = 0; i < count; i++) order[i] = i;
-  return { boxes: new Float32Array(6 * count), cent: new Float32Array(3 * count), order, nodes, info: uintView(nodes), used: 0, depth: 0, sah, leaf };
+  return { boxes: new Float32Array(6 * count), cent: new Float32Array(3 * count), order, nodes, info: uintView(nodes), used: 0, depth: 0, max: Math.max(1, 2 * count - 1), sah, leaf };
 }
 
 /** The outward-rounded float32 box of triangle `i` into `out` at `6 · j`. */
@@ -418,11 +608,12 @@ function centroids(B: Build, count: number): void {
  * A hierarchy over the triangles of `positions` (`x, y, z` per vertex) and `indices` (three vertex
  * indices a triangle; omitted: consecutive vertex triples). Both arrays are referenced, never
  * written. `options`: `strategy` `'sah'` (binned SAH, the default) or `'center'`, `maxLeafSize`
- * (default 4). Throws a `RangeError` for a length not a multiple of 3, an index out of range or
- * not an integer, a position that is not finite, a bad option; a `TypeError` for a non-number.
+ * (default 4); another iterable is read once into a `Float64Array`. Throws a `TypeError` for a
+ * non-number, NaN or ±Infinity; a `RangeError` for a length not a multiple of 3, an index out of
+ * range or not an integer, a position beyond float32's range, a bad option.
  */
 // Wald, "On fast Construction of SAH-based Bounding Volume Hierarchies", IEEE RT 2007 (binning).
-export function fromTriangles(positions: ReadonlyNumArray, indices?: ReadonlyNumArray | null, options?: BVHOptions): MeshBVH {
+export function fromTriangles(positions: ReadonlyNumArray | Iterable<number>, indices?: ReadonlyNumArray | Iterable<number> | null, options?: BVHOptions): MeshBVH {
   const where = 'bvh.fromTriangles';
   const P = checkArray(where, 'positions', positions);
   if (P.length % 3 !== 0) throw new RangeError(`${where}: positions length must be a multiple of 3, got ${P.length}`);
@@ -434,9 +625,12 @@ export function fromTriangles(positions: ReadonlyNumArray, indices?: ReadonlyNum
     I = checkArray(where, 'indices', indices);
     if (I.length % 3 !== 0) throw new RangeError(`${where}: indices length must be a multiple of 3, got ${I.length}`);
     const typed = ArrayBuffer.isView(I);
-    for (let i = 0; i < I.length; i++) {
+    // unsigned integer arrays hold integers ≥ 0: only the range is checked, and only on failure index by index
+    let mx = -1;
+    if (I instanceof Uint32Array || I instanceof Uint16Array || I instanceof Uint8Array) for (let i = 0; i < I.length; i++) if (I[i] > mx) mx = I[i];
+    if (mx < 0 || mx >= vertices) for (let i = 0; i < I.length; i++) {
       const v = I[i];
-      if (!typed && typeof v !== 'number') throw new TypeError(`${where}: indices[${i}] must be a number, got ${typeof v}`);
+      if ((!typed && typeof v !== 'number') || v !== v) throw new TypeError(`${where}: indices[${i}] must be a number, got ${typeof v === 'number' ? v : typeof v}`);
       if (!Number.isInteger(v) || (v as number) < 0 || (v as number) >= vertices) {
         throw new RangeError(`${where}: indices[${i}] must be an integer vertex index in [0, ${vertices}), got ${String(v)}`);
       }
@@ -450,35 +644,35 @@ export function fromTriangles(positions: ReadonlyNumArray, indices?: ReadonlyNum
   const ix = I as ReadonlyNumArray | null;
   for (let i = 0; i < count; i++) {
     const j = 3 * i;
-    if (ix === null) triangleBox(B.boxes, i, positions, 3 * j, 3 * j + 3, 3 * j + 6);
-    else triangleBox(B.boxes, i, positions, 3 * ix[j], 3 * ix[j + 1], 3 * ix[j + 2]);
+    if (ix === null) triangleBox(B.boxes, i, P as ReadonlyNumArray, 3 * j, 3 * j + 3, 3 * j + 6);
+    else triangleBox(B.boxes, i, P as ReadonlyNumArray, 3 * ix[j], 3 * ix[j + 1], 3 * ix[j + 2]);
   }
   centroids(B, count);
-  if (count === 0) return new MeshBVH(emptyNodes(), B.order, 0, 0, positions, ix);
+  if (count === 0) return new MeshBVH(emptyNodes(), B.order, 0, 0, P as ReadonlyNumArray, ix);
   buildTree(B, count);
   const { nodes, depth } = finish(B);
-  return new MeshBVH(nodes, B.order, count, depth, positions, ix);
+  return new MeshBVH(nodes, B.order, count, depth, P as ReadonlyNumArray, ix);
 }
 
 /**
  * A hierarchy over packed boxes (six numbers `minx miny minz maxx maxy maxz` each, `batch`'s
  * layout); `count` defaults to `floor(boxes.length / 6)`. The array is referenced, never written.
- * A NaN coordinate is a `RangeError` naming it; ±Infinity and empty (inverted) boxes are allowed,
- * as in `batch`; options as in {@link fromTriangles}.
+ * A NaN coordinate is a `TypeError` naming it, one beyond float32's range a `RangeError`; ±Infinity
+ * and empty (inverted) boxes are allowed, as in `batch`; options as in {@link fromTriangles}.
  */
-export function fromBoxes(boxes: ReadonlyNumArray, count?: number, options?: BVHOptions): BoxBVH {
+export function fromBoxes(boxes: ReadonlyNumArray | Iterable<number>, count?: number, options?: BVHOptions): BoxBVH {
   const where = 'bvh.fromBoxes';
   const A = checkArray(where, 'boxes', boxes);
   const n = checkCount(where, count, (A.length / 6) | 0);
   checkFinite(where, 'boxes', A, 6 * n, true);
   const { sah, leaf } = checkOptions(where, options);
   const B = newBuild(n, sah, leaf);
-  boxBounds(B.boxes, boxes, n);
+  boxBounds(B.boxes, A as ReadonlyNumArray, n);
   centroids(B, n);
-  if (n === 0) return new BoxBVH(emptyNodes(), B.order, 0, 0, boxes);
+  if (n === 0) return new BoxBVH(emptyNodes(), B.order, 0, 0, A as ReadonlyNumArray);
   buildTree(B, n);
   const { nodes, depth } = finish(B);
-  return new BoxBVH(nodes, B.order, n, depth, boxes);
+  return new BoxBVH(nodes, B.order, n, depth, A as ReadonlyNumArray);
 }
 
 function boxBounds(out: Float32Array, boxes: ReadonlyNumArray, n: number): void {
@@ -526,7 +720,8 @@ export function fromData(data: BVHData): MeshBVH | BoxBVH {
  * New bounds after the primitives moved, same topology: leaves from their triangles (or boxes),
  * rounded outward to float32, then every inner node from its children. Given an array (positions
  * of as many vertices, or boxes of as many boxes), the tree refers to it from then on
- * (`RangeError` if its length differs, or a coordinate is not finite). Returns `tree`.
+ * (`RangeError` if its length differs or a coordinate is beyond float32, `TypeError` for NaN or an
+ * infinite position). Returns `tree`.
  */
 export function refit<T extends MeshBVH | BoxBVH>(tree: T, positionsOrBoxes?: ReadonlyNumArray): T {
   const mesh = tree.kind === 'mesh';
@@ -546,7 +741,7 @@ export function refit<T extends MeshBVH | BoxBVH>(tree: T, positionsOrBoxes?: Re
           for (let v = 0; v < 3; v++) {
             const b = I === null ? 3 * (j + v) : 3 * I[j + v];
             const x = src[b], y = src[b + 1], z = src[b + 2];
-            if (!(x - x === 0 && y - y === 0 && z - z === 0)) throw new RangeError(`bvh.refit: positions[${b}..${b + 2}] must be finite`);
+            if (!(x - x === 0 && y - y === 0 && z - z === 0)) throw new TypeError(`bvh.refit: positions[${b}..${b + 2}] must be finite numbers`);
             if (x < x0) x0 = x; if (x > x1) x1 = x;
             if (y < y0) y0 = y; if (y > y1) y1 = y;
             if (z < z0) z0 = z; if (z > z1) z1 = z;
@@ -554,13 +749,18 @@ export function refit<T extends MeshBVH | BoxBVH>(tree: T, positionsOrBoxes?: Re
         } else {
           const b = 6 * p;
           const a0 = src[b], a1 = src[b + 1], a2 = src[b + 2], a3 = src[b + 3], a4 = src[b + 4], a5 = src[b + 5];
-          if (a0 !== a0 || a1 !== a1 || a2 !== a2 || a3 !== a3 || a4 !== a4 || a5 !== a5) throw new RangeError(`bvh.refit: boxes[${b}..${b + 5}] must not be NaN`);
+          if (a0 !== a0 || a1 !== a1 || a2 !== a2 || a3 !== a3 || a4 !== a4 || a5 !== a5) throw new TypeError(`bvh.refit: boxes[${b}..${b + 5}] must be numbers, not NaN`);
           if (a0 < x0) x0 = a0; if (a1 < y0) y0 = a1; if (a2 < z0) z0 = a2;
           if (a3 > x1) x1 = a3; if (a4 > y1) y1 = a4; if (a5 > z1) z1 = a5;
         }
       }
       f[o] = down32(x0); f[o + 1] = down32(y0); f[o + 2] = down32(z0);
       f[o + 3] = up32(x1); f[o + 4] = up32(y1); f[o + 5] = up32(z1);
+      // a finite coordinate beyond float32's range would make an infinite node box
+      if ((f[o] === -Infinity && x0 > -Infinity) || (f[o + 1] === -Infinity && y0 > -Infinity) || (f[o + 2] === -Infinity && z0 > -Infinity) ||
+        (f[o + 3] === Infinity && x1 < Infinity) || (f[o + 4] === Infinity && y1 < Infinity) || (f[o + 5] === Infinity && z1 < Infinity)) {
+        throw new RangeError(`bvh.refit: a coordinate of ${mesh ? 'triangle' : 'box'} ${order[first]}…${order[last - 1]} is beyond the float32 range (±3.4028235e38)`);
+      }
     } else {
       const l = o + 8, r = 8 * u[o + 6];
       f[o] = f[l] < f[r] ? f[l] : f[r];
@@ -596,7 +796,7 @@ const BARY = /*@__PURE__*/ new Float64Array(3);
 
 // Per query: the grown-box origins (near and far plane per axis), 1/d and the t slack in RC, the
 // near and far plane offsets in RO (typed arrays: a double in a module variable is boxed on write).
-const RC = /*@__PURE__*/ new Float64Array(11);
+const RC = /*@__PURE__*/ new Float64Array(10);
 const RO = /*@__PURE__*/ new Int32Array(6);
 
 /**
@@ -624,10 +824,6 @@ function setupRay(f: Float32Array, ray: RayLike): boolean {
   if (!(pad < Infinity) || !(ray.tMax >= 0)) return false;
   const ix = 1 / dx, iy = 1 / dy, iz = 1 / dz;
   RC[0] = ix; RC[1] = iy; RC[2] = iz; RC[3] = pad / dm;
-  // behind the origin, also the window in which the triangle test rounds a negative t to 0: its
-  // error bound grows like 1/|d|², so a short direction widens the walk behind the origin rather
-  // than miss a hit (test/accel/bvh.test.ts: origins on triangles, directions scaled down)
-  RC[10] = pad / dm + ((s + m) * NEAR_MARGIN) / (dm * dm);
   // near plane of a grown box: min − pad (d ≥ 0) or max + pad; far plane the other
   if (ix >= 0) { RO[0] = 0; RO[3] = 3; RC[4] = ox + pad; RC[7] = ox - pad; } else { RO[0] = 3; RO[3] = 0; RC[4] = ox - pad; RC[7] = ox + pad; }
   if (iy >= 0) { RO[1] = 1; RO[4] = 4; RC[5] = oy + pad; RC[8] = oy - pad; } else { RO[1] = 4; RO[4] = 1; RC[5] = oy - pad; RC[8] = oy + pad; }
@@ -638,7 +834,7 @@ function setupRay(f: Float32Array, ray: RayLike): boolean {
 /** Entry distance of the ray into node `o`'s grown box within [−slack, tLim], or Infinity. */
 function enter(f: Float32Array, o: number, tLim: number): number {
   const ix = RC[0], iy = RC[1], iz = RC[2];
-  let t0 = -RC[10], t1 = tLim;
+  let t0 = -RC[3], t1 = tLim;
   let tn = (f[o + RO[0]] - RC[4]) * ix, tf = (f[o + RO[3]] - RC[7]) * ix;
   // a NaN (0 · ∞: origin on a plane of a zero direction component) leaves the slab unbounded
   t0 = tn > t0 ? tn : t0;
@@ -725,7 +921,7 @@ export function intersectRay(outHit: NumArray, tree: MeshBVH, ray: RayLike): num
   if (!setupRay(f, ray)) return linear(outHit, tree, ray);
   const u = tree.nodeInfo, order = tree.order, P = tree.positions, I = tree.indices, tMax = ray.tMax;
   // the slab constants of setupRay as locals (the node test below is enter(), written out)
-  const nx = RO[0], ny = RO[1], nz = RO[2], fx = RO[3], fy = RO[4], fz = RO[5], ix = RC[0], iy = RC[1], iz = RC[2], slack = RC[3], behind = -RC[10];
+  const nx = RO[0], ny = RO[1], nz = RO[2], fx = RO[3], fy = RO[4], fz = RO[5], ix = RC[0], iy = RC[1], iz = RC[2], slack = RC[3], behind = -slack;
   const ox0 = RC[4], oy0 = RC[5], oz0 = RC[6], ox1 = RC[7], oy1 = RC[8], oz1 = RC[9];
   const base = reserve(tree.depth + 2), S = STACK, ST = STACK_T;
   let sp = base, tLim = tMax + slack;
