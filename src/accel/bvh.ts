@@ -12,22 +12,10 @@
  * written or copied. Node bounds are rounded outward to float32, so a node contains its
  * primitives exactly.
  *
- * Exactness: the traversal's box test is the NaN-safe slab test of `batch.intersectRayBoxes`, run
- * on node boxes grown by a margin far above the rounding of the triangle test's shear (2⁻³⁶ of the
- * scene's extent seen from the origin, plus the origin's size). A triangle that
- * `triangle.intersectRay` hits has a point within that rounding of the ray, at a `t` within it of
- * the reported one, so its grown box meets the ray segment `[−slack, tBest + slack]` and it is never
- * pruned (a hit's exact `t` is ≥ 0, so the slack is all the walk needs behind the origin). Leaves
- * call `triangle.intersectRay` itself and keep the smallest `t`, ties to the lowest index. Rays
- * outside the conditions of that argument (a NaN, a zero, tiny or huge direction, `tMax` below 0)
- * take the linear loop, which is the definition of the answer.
+ * Why the answers equal the linear kernels' (the node margin, the walk behind the origin, the
+ * culling of whole subtrees, the order of `queryRay`): docs/bvh.md.
  *
- * Culling: a node outside a plane by twice `frustum.intersectsAABB`'s pad has every box inside it
- * outside by the single pad (the p-vertex products and sums are monotone in the corner, rounding
- * included, and the doubled pad covers the pad's own growth); a node whose nearest corner is inside
- * every plane has every box's p-vertex inside. Both are decided whole; the rest box by box.
- * `queryRay` walks nodes and boxes in one heap keyed by entry distance (a node's key is at most
- * its boxes'), so boxes come out in nondecreasing `tEnter`.
+ * @module raymath/bvh
  */
 import type { NumArray, ReadonlyNumArray } from '../core/scalar.js';
 import { checkCount, checkFloat32 } from '../core/validate.js';
@@ -40,19 +28,29 @@ import { closestPoint as triangleClosestPoint, intersectRay as rayTriangle } fro
 
 /** Build options: `strategy` (`'sah'`, the default, or `'center'`) and `maxLeafSize` (default 4). */
 export interface BVHOptions {
+  /** How nodes are split: binned surface area heuristic (`'sah'`, the default) or the centre of the longest centroid axis. */
   strategy?: 'sah' | 'center';
+  /** The most primitives a leaf holds (a positive integer; default 4). */
   maxLeafSize?: number;
 }
 
 /** The plain data of a tree (what `structuredClone` or `postMessage` carries): see {@link fromData}. */
 export interface BVHData {
+  /** A tree over a triangle mesh or over packed boxes. */
   kind: 'mesh' | 'boxes';
+  /** 8 floats a node (see the module header). */
   nodes: Float32Array;
+  /** Primitive indices in leaf order. */
   order: Uint32Array;
+  /** How many primitives (triangles or boxes) the tree holds. */
   count: number;
+  /** The longest root-to-leaf path, in nodes (the traversal stack's size). */
   depth: number;
+  /** A mesh tree's vertex positions, x, y, z per vertex. */
   positions?: ReadonlyNumArray;
+  /** A mesh tree's triangle indices (null: consecutive vertex triples). */
   indices?: ReadonlyNumArray | null;
+  /** A box tree's boxes, six floats each (`batch`'s layout). */
   boxes?: ReadonlyNumArray;
 }
 
@@ -176,6 +174,7 @@ function fromJSONIntegers(json: unknown, n: number, below: number, where: string
  * also writes the positions and indices it refers to, so `fromJSON` stands alone.
  */
 export class MeshBVH extends /*@__PURE__*/ inspectable<MeshBVH>(inspectTree) {
+  /** `'mesh'`: what {@link fromData} reopens. */
   readonly kind = 'mesh' as const;
   /** 8 floats a node (see the module header). */
   nodes: Float32Array;
@@ -219,6 +218,7 @@ export class MeshBVH extends /*@__PURE__*/ inspectable<MeshBVH>(inspectTree) {
 
 /** A hierarchy over packed boxes ({@link fromBoxes}); `clone`, `toJSON`, `fromJSON` as {@link MeshBVH}'s. */
 export class BoxBVH extends /*@__PURE__*/ inspectable<BoxBVH>(inspectTree) {
+  /** `'boxes'`: what {@link fromData} reopens. */
   readonly kind = 'boxes' as const;
   /** 8 floats a node (see the module header). */
   nodes: Float32Array;
@@ -1044,10 +1044,10 @@ function nodeKey(f: Float32Array, o: number, tLim: number, tMax: number): number
  * Calls `visit(index, tEnter)` for every box that the ray enters within `[0, tMax]`, in
  * nondecreasing `tEnter` (`tEnter` as `batch.intersectRayBoxes` writes it, the same
  * `aabb.intersectRay` per box): every box that kernel reports hit is visited. `visit` may return a
- * smaller `tMax`: boxes entered beyond it are not visited (those entered at exactly it still are).
- * A visitor may run other queries, this one included.
+ * smaller `tMax`: boxes entered beyond it are not visited (those entered at exactly it still are);
+ * any other return value (none, `undefined`) keeps the walk going. A visitor may run other queries.
  */
-export function queryRay(tree: BoxBVH, ray: RayLike, visit: (index: number, tEnter: number) => number | undefined): void {
+export function queryRay(tree: BoxBVH, ray: RayLike, visit: (index: number, tEnter: number) => unknown): void {
   const f = tree.nodes, boxes = tree.boxes, order = tree.order;
   if (tree.count === 0) return;
   if (!setupRay(f, ray)) {
