@@ -90,16 +90,23 @@ function up32(x: number): number {
 
 /** The JSON form of a tree: its node boxes and links, leaf order, and the primitives it refers to. */
 export interface BVHJSON {
+  /** A tree over a triangle mesh or over packed boxes. */
   kind: 'mesh' | 'boxes';
+  /** How many primitives the tree holds. */
   count: number;
+  /** The longest root-to-leaf path, in nodes. */
   depth: number;
   /** 6 numbers a node (its box). */
   bounds: JSONNumber[];
   /** 2 integers a node (the two uint32 words). */
   links: number[];
+  /** Primitive indices in leaf order. */
   order: number[];
+  /** A mesh tree's vertex positions. */
   positions?: JSONNumber[];
+  /** A mesh tree's triangle indices (null: consecutive vertex triples). */
   indices?: number[] | null;
+  /** A box tree's boxes, six numbers each. */
   boxes?: JSONNumber[];
 }
 
