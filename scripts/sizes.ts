@@ -117,6 +117,7 @@ export const README_FUNCTIONS: Record<string, string> = {
   animate: 'AnimatedTransform',
   batch: 'transformPoints',
   simd: 'transformPoints',
+  bvh: 'intersectRay',
   chapter: 'crossProduct',
 };
 
