@@ -9,6 +9,8 @@ import { HEIGHT, WIDTH, createScene, frameAt, parseParams, pick, project } from 
 import { pickMesh, sceneMesh } from './scene.js';
 import type { CullCamera, Culling } from './scene.js';
 import { createCullCamera, cullingAt } from './scene.js';
+import type { KnotMesh, KnotPick } from './scene.js';
+import { knotMesh, pickKnot } from './scene.js';
 
 /** Set at build time: whether docs/bench/overview.svg existed. */
 declare const CHART_AVAILABLE: boolean;
@@ -28,6 +30,13 @@ interface DemoState {
   meshPickMs?: number;
   /** the culling camera's result: boxes tested, kept, and the mask (frame boxes first, then floor tiles) */
   cull?: { total: number; kept: number; mask: number[] };
+  /** the 10⁶-triangle knot: its size, build time, and the picture cast through its BVH (set once built) */
+  knot?: { triangles: number; buildMs: number; castRays: number; castMs: number };
+  /** the knot triangle under the pointer (`bvh.intersectRay`) */
+  knotPick: KnotPick | null;
+  /** time per knot pick: the pointer's ray repeated `knotPickRepeats` times, microseconds each */
+  knotPickUs?: number;
+  knotPickRepeats?: number;
 }
 
 declare global {
@@ -113,6 +122,11 @@ function draw(ctx: CanvasRenderingContext2D, scene: Scene, frame: Frame, hit: Pi
   ctx.fillStyle = '#14181f';
   ctx.fillRect(0, 0, WIDTH, HEIGHT);
   drawFloor(ctx, scene);
+  // the knot stands behind everything else: its ray-cast picture goes under the boxes
+  if (knotPicture !== null) {
+    ctx.imageSmoothingEnabled = true;
+    ctx.drawImage(knotPicture, 0, 0, WIDTH, HEIGHT);
+  }
 
   const inSat = new Set<number>();
   for (const [i, j] of frame.satPairs) {
@@ -364,6 +378,113 @@ function meshPickLine(p: MeshPick): string {
   return `pixel (${p.px}, ${p.py}): triangle ${p.triangle} at t = ${p.t.toFixed(4)}, barycentrics (${b.map((v) => v.toFixed(4)).join(', ')})`;
 }
 
+// ---- The knot: 10⁶ triangles, drawn once by BVH rays at half resolution, picked under the pointer ----
+
+/** Rays per side of the knot's picture: one per 2 × 2 canvas pixels. */
+const CAST_STEP = 2;
+/** The knot's picture (null until cast). */
+let knotPicture: HTMLCanvasElement | null = null;
+
+/**
+ * Casts one ray per CAST_STEP² pixels at the knot through its BVH (rows in slices, so the page stays
+ * responsive), shading each hit by its triangle's normal turned to the eye; calls `done` with the time.
+ */
+function castKnot(scene: Scene, knot: KnotMesh, done: (rays: number, ms: number) => void): void {
+  const w = WIDTH / CAST_STEP,
+    h = HEIGHT / CAST_STEP;
+  const picture = document.createElement('canvas');
+  picture.width = w;
+  picture.height = h;
+  const pctx = picture.getContext('2d');
+  if (pctx === null) throw new Error('demo: no 2D canvas for the knot');
+  const image = pctx.createImageData(w, h);
+  const P = knot.positions,
+    I = knot.indices;
+  let row = 0,
+    ms = 0;
+  const slice = (): void => {
+    const t0 = performance.now();
+    for (const end = Math.min(h, row + 24); row < end; row++)
+      for (let x = 0; x < w; x++) {
+        const hit = pickKnot(scene, knot, CAST_STEP * x, CAST_STEP * row);
+        if (hit.triangle < 0) continue;
+        const a = 3 * I[3 * hit.triangle],
+          b = 3 * I[3 * hit.triangle + 1],
+          c = 3 * I[3 * hit.triangle + 2];
+        const ux = P[b] - P[a],
+          uy = P[b + 1] - P[a + 1],
+          uz = P[b + 2] - P[a + 2];
+        const vx = P[c] - P[a],
+          vy = P[c + 1] - P[a + 1],
+          vz = P[c + 2] - P[a + 2];
+        const nx = uy * vz - uz * vy,
+          ny = uz * vx - ux * vz,
+          nz = ux * vy - uy * vx;
+        const l = Math.hypot(nx, ny, nz);
+        const lambert = (nx * LIGHT[0] + ny * LIGHT[1] + nz * LIGHT[2]) / l;
+        const shade = 0.3 + 0.7 * (lambert > 0 ? lambert : 0);
+        const k = 4 * (row * w + x);
+        image.data[k] = Math.round(214 * shade);
+        image.data[k + 1] = Math.round(168 * shade);
+        image.data[k + 2] = Math.round(92 * shade);
+        image.data[k + 3] = 255;
+      }
+    ms += performance.now() - t0;
+    if (row < h) {
+      setTimeout(slice, 0);
+      return;
+    }
+    pctx.putImageData(image, 0, 0);
+    knotPicture = picture;
+    done(w * h, ms);
+  };
+  slice();
+}
+
+/** Outlines the picked knot triangle (about a pixel across) and rings the spot. */
+function drawKnotPick(ctx: CanvasRenderingContext2D, scene: Scene, knot: KnotMesh | null, hit: KnotPick | null): void {
+  if (knot === null || hit === null || hit.triangle < 0) return;
+  const P = knot.positions,
+    I = knot.indices;
+  const pts: [number, number][] = [];
+  for (let k = 0; k < 3; k++) {
+    const i = 3 * I[3 * hit.triangle + k];
+    const p = project(scene, [P[i], P[i + 1], P[i + 2]]);
+    if (p === null) return;
+    pts.push(p);
+  }
+  ctx.strokeStyle = '#ffffff';
+  ctx.lineWidth = 1.5;
+  ctx.beginPath();
+  ctx.moveTo(pts[0][0], pts[0][1]);
+  ctx.lineTo(pts[1][0], pts[1][1]);
+  ctx.lineTo(pts[2][0], pts[2][1]);
+  ctx.closePath();
+  ctx.stroke();
+  const cx = (pts[0][0] + pts[1][0] + pts[2][0]) / 3,
+    cy = (pts[0][1] + pts[1][1] + pts[2][1]) / 3;
+  ctx.strokeStyle = '#4de1ff';
+  ctx.lineWidth = 2;
+  ctx.beginPath();
+  ctx.arc(cx, cy, 7, 0, 2 * Math.PI);
+  ctx.stroke();
+}
+
+function knotText(state: DemoState): string {
+  const k = state.knot;
+  if (k === undefined) return 'building the BVH over the knot…';
+  const rays = `drawn by ${k.castRays} rays through the BVH in ${k.castMs.toFixed(0)} ms (${((1000 * k.castMs) / k.castRays).toFixed(2)} µs a ray)`;
+  return `${k.triangles} triangles, bvh.fromTriangles in ${k.buildMs.toFixed(0)} ms; ${rays}`;
+}
+
+function knotPickText(state: DemoState): string {
+  const p = state.knotPick;
+  if (p === null) return 'move the pointer over the knot';
+  const took = state.knotPickUs === undefined ? '' : `; ${state.knotPickUs.toFixed(2)} µs per pick (mean of ${state.knotPickRepeats} picks of this ray)`;
+  const what = p.triangle < 0 ? 'no triangle hit' : `triangle ${p.triangle} at t = ${p.t.toFixed(4)}`;
+  return `pixel (${p.px}, ${p.py}): ${what}${took}`;
+}
+
 // ---- Culling: the second camera's frustum and what it keeps ----
 
 const CULLED = [96, 100, 108];
@@ -418,12 +539,12 @@ function showStats(frame: Frame, state: DemoState): void {
   else if (p.box < 0) set('pick', `pixel (${p.px}, ${p.py}): the ray hits nothing`);
   else {
     const q = p.point as readonly number[];
-    set(
-      'pick',
-      `pixel (${p.px}, ${p.py}): box ${p.name} at distance ${p.distance.toFixed(4)}, hit (${q.map((v) => v.toFixed(3)).join(', ')}), pixel footprint ${(p.footprint as number).toFixed(4)}`,
-    );
+    const hit = `hit (${q.map((v) => v.toFixed(3)).join(', ')}), pixel footprint ${(p.footprint as number).toFixed(4)}`;
+    set('pick', `pixel (${p.px}, ${p.py}): box ${p.name} at distance ${p.distance.toFixed(4)}, ${hit}`);
   }
   set('mesh-pick', meshPickText(state.meshPick, state.meshPickMs));
+  set('knot-build', knotText(state));
+  set('knot-pick', knotPickText(state));
 }
 
 function setUpChart(): void {
@@ -463,6 +584,7 @@ function start(): void {
     allPairs: 0,
     pick: null,
     meshPick: null,
+    knotPick: null,
   };
   window.raymathDemo = state;
   let frame = frameAt(scene, params.t);
@@ -471,6 +593,21 @@ function start(): void {
     const t0 = performance.now();
     state.meshPick = pickMesh(scene, px, py);
     state.meshPickMs = performance.now() - t0;
+  };
+  let knot: KnotMesh | null = null;
+  // the clock is coarse (down to 0.1 ms): the pointer's ray is repeated for at least 2 ms and the time divided
+  const pickKnotTimed = (px: number, py: number): void => {
+    if (knot === null) return;
+    let n = 0;
+    const t0 = performance.now();
+    let t1 = t0;
+    do {
+      state.knotPick = pickKnot(scene, knot, px, py);
+      n++;
+      if ((n & 15) === 0) t1 = performance.now();
+    } while (t1 - t0 < 2);
+    state.knotPickUs = (1000 * (t1 - t0)) / n;
+    state.knotPickRepeats = n;
   };
 
   const render = (): void => {
@@ -484,6 +621,7 @@ function start(): void {
     state.cull = { total: culling.total, kept: culling.kept, mask: Array.from(culling.mask) };
     culledBoxes = new Set(frame.boxes.map((_, i) => i).filter((i) => culling.mask[i] === 0));
     draw(ctx, scene, frame, state.pick, state.meshPick);
+    drawKnotPick(ctx, scene, knot, state.knotPick);
     drawCulling(ctx, scene, cullCamera, culling, frame.boxes.length);
     showStats(frame, state);
     state.frames++;
@@ -496,6 +634,7 @@ function start(): void {
     const py = Math.floor(((e.clientY - rect.top - canvas.clientTop) * HEIGHT) / canvas.clientHeight);
     state.pick = pick(scene, frame, px, py);
     pickMeshTimed(px, py);
+    pickKnotTimed(px, py);
     render();
   });
   // the mesh is picked as the pointer moves too (through its BVH), with the time each pick takes
@@ -504,6 +643,7 @@ function start(): void {
     const px = Math.floor(((e.clientX - rect.left - canvas.clientLeft) * WIDTH) / canvas.clientWidth);
     const py = Math.floor(((e.clientY - rect.top - canvas.clientTop) * HEIGHT) / canvas.clientHeight);
     pickMeshTimed(px, py);
+    pickKnotTimed(px, py);
     render();
   });
 
@@ -530,7 +670,16 @@ function start(): void {
   setUpChart();
   render();
   if (!state.paused) requestAnimationFrame(tick);
-  document.body.dataset.ready = 'true';
+  // the knot after the first frame is on screen: its mesh and BVH, then its picture in slices
+  setTimeout(() => {
+    const built = knotMesh();
+    castKnot(scene, built, (rays, ms) => {
+      knot = built;
+      state.knot = { triangles: built.indices.length / 3, buildMs: built.buildMs, castRays: rays, castMs: ms };
+      render();
+      document.body.dataset.ready = 'true';
+    });
+  }, 0);
 }
 
 start();

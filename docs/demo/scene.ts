@@ -500,3 +500,133 @@ export function cullingAt(camera: CullCamera, frame: Frame): Culling {
   const kept = cullBoxes(mask, camera.frustum, boxes);
   return { boxes, mask, total, kept };
 }
+
+// ---------------------------------------------------------------------------------------------
+// A large mesh: a (2, 3) torus knot tube of about 10⁶ triangles behind the ring, picked through its BVH
+// ---------------------------------------------------------------------------------------------
+
+/** Where the knot sits and how big it is (world units). */
+export const KNOT_CENTER: readonly number[] = [-4.0, 1.55, -4.6];
+export const KNOT_SCALE = 1.5;
+/** Segments along the knot and around its tube: 2 · KNOT_TUBULAR · KNOT_RADIAL triangles (10⁶). */
+export const KNOT_TUBULAR = 2000;
+export const KNOT_RADIAL = 250;
+/** Tube radius, in units of KNOT_SCALE. */
+export const KNOT_TUBE = 0.14;
+
+/** The knot's mesh (world coordinates), its hierarchy, and how long the hierarchy took to build. */
+export interface KnotMesh {
+  readonly positions: Float32Array;
+  readonly indices: Uint32Array;
+  readonly tree: MeshBVH;
+  /** wall time of `bvh.fromTriangles` on this mesh, milliseconds (`performance.now`) */
+  readonly buildMs: number;
+}
+
+/** The point of the (p, q) torus knot curve at parameter u: r = 2 + cos(q·u/p), (r·cos u, r·sin u, sin(q·u/p)) / 2. */
+function knotPoint(out: number[], u: number, p: number, q: number): void {
+  const w = (q / p) * u,
+    r = 2 + Math.cos(w);
+  out[0] = 0.5 * r * Math.cos(u);
+  out[1] = 0.5 * r * Math.sin(u);
+  out[2] = 0.5 * Math.sin(w);
+}
+
+/**
+ * A closed tube of `radial` segments swept along `tubular` samples of the (p, q) torus knot (the
+ * tube's frame from the curve's tangent and the sum of two neighbouring points), vertices shared
+ * around both seams: `tubular · radial` vertices, `2 · tubular · radial` triangles, outward CCW.
+ * A pure function of its arguments: the page and Node make the same float32 arrays.
+ */
+export function torusKnotMesh(
+  tubular: number,
+  radial: number,
+  p = 2,
+  q = 3,
+  tube = KNOT_TUBE,
+  center = KNOT_CENTER,
+  scale = KNOT_SCALE,
+): { positions: Float32Array; indices: Uint32Array } {
+  const positions = new Float32Array(3 * tubular * radial);
+  const indices = new Uint32Array(6 * tubular * radial);
+  const a = [0, 0, 0],
+    b = [0, 0, 0];
+  for (let i = 0; i < tubular; i++) {
+    const u = (i / tubular) * p * 2 * Math.PI;
+    knotPoint(a, u, p, q);
+    knotPoint(b, u + 0.01, p, q);
+    const tx = b[0] - a[0],
+      ty = b[1] - a[1],
+      tz = b[2] - a[2];
+    const sx = b[0] + a[0],
+      sy = b[1] + a[1],
+      sz = b[2] + a[2];
+    // binormal = T × S, normal = B × T, both unit
+    let bx = ty * sz - tz * sy,
+      by = tz * sx - tx * sz,
+      bz = tx * sy - ty * sx;
+    let nx = by * tz - bz * ty,
+      ny = bz * tx - bx * tz,
+      nz = bx * ty - by * tx;
+    const lb = Math.hypot(bx, by, bz),
+      ln = Math.hypot(nx, ny, nz);
+    bx /= lb;
+    by /= lb;
+    bz /= lb;
+    nx /= ln;
+    ny /= ln;
+    nz /= ln;
+    for (let j = 0; j < radial; j++) {
+      const v = (j / radial) * 2 * Math.PI,
+        cn = -tube * Math.cos(v),
+        sb = tube * Math.sin(v);
+      const k = 3 * (i * radial + j);
+      positions[k] = center[0] + scale * (a[0] + cn * nx + sb * bx);
+      positions[k + 1] = center[1] + scale * (a[1] + cn * ny + sb * by);
+      positions[k + 2] = center[2] + scale * (a[2] + cn * nz + sb * bz);
+    }
+  }
+  for (let i = 0; i < tubular; i++) {
+    const i1 = (i + 1) % tubular;
+    for (let j = 0; j < radial; j++) {
+      const j1 = (j + 1) % radial;
+      const v00 = i * radial + j,
+        v10 = i1 * radial + j,
+        v01 = i * radial + j1,
+        v11 = i1 * radial + j1;
+      indices.set([v00, v10, v01, v10, v11, v01], 6 * (i * radial + j));
+    }
+  }
+  return { positions, indices };
+}
+
+/** The scene's knot: the mesh, then `bvh.fromTriangles` (default SAH build), timed. */
+export function knotMesh(tubular = KNOT_TUBULAR, radial = KNOT_RADIAL): KnotMesh {
+  const { positions, indices } = torusKnotMesh(tubular, radial);
+  const t0 = performance.now();
+  const tree = bvhFromTriangles(positions, indices);
+  return { positions, indices, tree, buildMs: performance.now() - t0 };
+}
+
+/** What the pointer finds on the knot: the nearest triangle through its BVH. */
+export interface KnotPick {
+  readonly px: number;
+  readonly py: number;
+  /** index of the nearest triangle hit, or −1 */
+  readonly triangle: number;
+  /** distance along the unit ray, Infinity on a miss */
+  readonly t: number;
+  /** barycentric weights (index order), null on a miss */
+  readonly barycentric: readonly number[] | null;
+}
+
+const KNOT_HIT = /*@__PURE__*/ new Float64Array(5);
+const KNOT_RAY = /*@__PURE__*/ createRayDifferential();
+
+/** The nearest knot triangle under pixel (px, py): `bvh.intersectRay` on the pixel's camera ray. */
+export function pickKnot(scene: Scene, knot: KnotMesh, px: number, py: number): KnotPick {
+  generateRayDifferential(KNOT_RAY, scene.camera, px, py);
+  const i = bvhIntersectRay(KNOT_HIT, knot.tree, KNOT_RAY);
+  if (i < 0) return { px, py, triangle: -1, t: Infinity, barycentric: null };
+  return { px, py, triangle: i, t: KNOT_HIT[1], barycentric: [KNOT_HIT[2], KNOT_HIT[3], KNOT_HIT[4]] };
+}

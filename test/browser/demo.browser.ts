@@ -12,6 +12,7 @@ import { buildDemo, findRoot, serveDocs, type DocsServer } from '../../docs/demo
 import { HEIGHT, WIDTH, createScene, frameAt, pick, project } from '../../docs/demo/scene.js';
 import { MESH_CENTER, pickMesh } from '../../docs/demo/scene.js';
 import { createCullCamera, cullingAt } from '../../docs/demo/scene.js';
+import { KNOT_RADIAL, KNOT_TUBULAR, knotMesh, pickKnot, type KnotMesh } from '../../docs/demo/scene.js';
 
 const SEED = 7;
 const T = 2.25;
@@ -35,6 +36,24 @@ interface PageState {
     point: number[] | null;
   } | null;
   cull?: { total: number; kept: number; mask: number[] };
+  knot?: { triangles: number; buildMs: number; castRays: number; castMs: number };
+  knotPick: { px: number; py: number; triangle: number; t: number | null; barycentric: number[] | null } | null;
+  knotPickUs?: number;
+  knotPickRepeats?: number;
+}
+
+/** The pixels under the knot's centre line at `count` evenly spaced rings of its tube (the mean of each ring's vertices). */
+function knotPixels(knot: KnotMesh, count: number): [number, number][] {
+  const scene = createScene(SEED);
+  const out: [number, number][] = [];
+  for (let r = 0; r < count; r++) {
+    const ring = Math.floor((r * KNOT_TUBULAR) / count);
+    const c = [0, 0, 0];
+    for (let j = 0; j < KNOT_RADIAL; j++) for (let k = 0; k < 3; k++) c[k] += knot.positions[3 * (ring * KNOT_RADIAL + j) + k] / KNOT_RADIAL;
+    const p = project(scene, c)!;
+    out.push([Math.floor(p[0]), Math.floor(p[1])]);
+  }
+  return out;
 }
 
 const root = findRoot();
@@ -43,6 +62,9 @@ let browser: BrowserContext;
 let page: Page;
 let closeBrowser: (() => Promise<void>) | undefined;
 const problems: string[] = [];
+/** The knot pixel the screenshot shows picked (set by the knot test): ring SHOT_RING of knotPixels. */
+let shotKnotPixel: [number, number] | null = null;
+const SHOT_RING = 2;
 
 beforeAll(async () => {
   await buildDemo(root);
@@ -190,6 +212,38 @@ describe('demo page in Chromium', () => {
     expect(problems).toEqual([]);
   });
 
+  it("the 10⁶-triangle knot: pointer picks at several pixels are Node's bvh.intersectRay (index and t bit for bit), time per pick shown", async () => {
+    const scene = createScene(SEED);
+    const knot = knotMesh();
+    const s = await state();
+    expect(s.knot).toBeDefined();
+    expect(s.knot!.triangles).toBe(1_000_000);
+    expect(s.knot!.castRays).toBe((WIDTH / 2) * (HEIGHT / 2));
+    expect(await page.textContent('#knot-build')).toMatch(/^1000000 triangles, bvh\.fromTriangles in \d+ ms; drawn by 86400 rays/);
+    // points on the centre line (hits, some through the front strand and some the back), and a sky pixel (a miss)
+    const pixels = [...knotPixels(knot, 9), [5, 5] as [number, number]];
+    let hits = 0;
+    for (const [px, py] of pixels) {
+      const expected = pickKnot(scene, knot, px, py);
+      if (expected.triangle >= 0) hits++;
+      await page.locator('#scene').hover({ position: { x: px + 0.5, y: py + 0.5 } });
+      const got = (await state()).knotPick!;
+      expect(got).not.toBeNull();
+      expect([got.px, got.py]).toEqual([px, py]);
+      // JSON carries every finite double exactly (a miss's Infinity arrives as null)
+      expect(got.triangle).toBe(expected.triangle);
+      expect(got.t).toBe(expected.triangle < 0 ? null : expected.t);
+      expect(got.barycentric).toEqual(expected.barycentric);
+      const text = await page.textContent('#knot-pick');
+      expect(text).toContain(expected.triangle < 0 ? 'no triangle hit' : `triangle ${expected.triangle} at t = ${expected.t.toFixed(4)}`);
+      expect(text).toMatch(/; \d+\.\d\d µs per pick \(mean of \d+ picks of this ray\)$/);
+      expect((await state()).knotPickUs!).toBeGreaterThan(0);
+    }
+    expect(hits).toBe(9);
+    shotKnotPixel = pixels[SHOT_RING];
+    expect(problems).toEqual([]);
+  });
+
   it('shows the speed-vs-accuracy chart when docs/bench has it, and says so when it does not', async () => {
     const chart = existsSync(join(root, 'docs', 'bench', 'overview.svg'));
     const img = page.locator('#chart img');
@@ -253,6 +307,8 @@ describe('demo page in Chromium', () => {
     const file = shot;
     mkdirSync(dirname(file), { recursive: true });
     rmSync(file, { force: true });
+    // the pointer on the knot: its picked triangle ringed (the box pick of the click stays)
+    if (shotKnotPixel !== null) await page.locator('#scene').hover({ position: { x: shotKnotPixel[0] + 0.5, y: shotKnotPixel[1] + 0.5 } });
     await page.locator('#scene').screenshot({ path: file });
     expect(existsSync(file)).toBe(true);
   });

@@ -20,7 +20,7 @@ const MAX_LINE = 160;
 const UNWRAPPED_DATA = /\.(json|html)$/;
 // Files that still have lines longer than MAX_LINE: each is to be wrapped and taken off this list,
 // which then goes.
-const LONG_LINES_PENDING = new Set(['bench/bvh.ts', 'docs/demo/main.ts', 'src/accel/bvh.ts', 'test/accel/bvh.test.ts', 'test/bench/bvh.test.ts']);
+const LONG_LINES_PENDING = new Set(['bench/bvh.ts', 'src/accel/bvh.ts', 'test/accel/bvh.test.ts', 'test/bench/bvh.test.ts']);
 
 function textFiles(): string[] {
   const out = readdirSync(root, { withFileTypes: true })
