@@ -170,7 +170,8 @@ describe('bvh.intersectRay', { timeout: 120_000 }, () => {
     }
   });
 
-  it('origins on triangles (vertices and inner points) with directions in and near their planes, scaled from 1 to 1e-30: equal to the linear kernel, t = 0 exactly where the origin is on the hit triangle\'s plane', () => {
+  // directions in and near the triangles' planes, scaled from 1 to 1e-30; t = 0 exactly where the origin is on the hit triangle's plane
+  it('origins on triangles (vertices and inner points): equal to the linear kernel, an exact t of 0 reported as 0', () => {
     const rng = seeded(99);
     // hits whose exact t is 0 (the origin on the hit triangle's plane: vertices always, inner
     // points when the rounding keeps them there) and hits reported at t = 0 with an exact t > 0
@@ -184,7 +185,8 @@ describe('bvh.intersectRay', { timeout: 120_000 }, () => {
           const t = rng.int(n), v = [0, 1, 2].map((k) => 3 * I[3 * t + k]);
           const w = [rng.next(), rng.next(), rng.next()], sw = w[0] + w[1] + w[2];
           // every other ray starts exactly at a vertex of the triangle
-          const o = q % 2 === 1 ? Float32Array.from(vertex(t, q % 3)) : Float32Array.from([0, 1, 2].map((k) => (w[0] * P[v[0] + k] + w[1] * P[v[1] + k] + w[2] * P[v[2] + k]) / sw));
+          const inner = [0, 1, 2].map((k) => (w[0] * P[v[0] + k] + w[1] * P[v[1] + k] + w[2] * P[v[2] + k]) / sw);
+          const o = q % 2 === 1 ? Float32Array.from(vertex(t, q % 3)) : Float32Array.from(inner);
           const e1 = [0, 1, 2].map((k) => P[v[1] + k] - P[v[0] + k]), e2 = [0, 1, 2].map((k) => P[v[2] + k] - P[v[0] + k]);
           const nrm = [e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]], dn = Math.hypot(nrm[0], nrm[1], nrm[2]);
           const u = rng.unitVec3(), eps = 10 ** -rng.range(0, 9) * (rng.next() < 0.5 ? -1 : 1);
@@ -410,7 +412,8 @@ describe('bvh.queryRay and bvh.cullBoxes', { timeout: 60_000 }, () => {
       const tree = bvh.fromBoxes(boxes, undefined, opts);
       const outT = new Float64Array(800);
       for (let q = 0; q < 120; q++) {
-        const ray = { origin: Float32Array.from(q % 4 === 0 ? [boxes[6 * q], boxes[6 * q + 1], boxes[6 * q + 2]] : rng.vec3(-30, 30)), direction: Float32Array.from(q % 7 === 0 ? [0, 1, -0] : rng.unitVec3()), tMax: q % 3 === 0 ? rng.range(0, 40) : Infinity };
+        const origin = Float32Array.from(q % 4 === 0 ? [boxes[6 * q], boxes[6 * q + 1], boxes[6 * q + 2]] : rng.vec3(-30, 30));
+        const ray = { origin, direction: Float32Array.from(q % 7 === 0 ? [0, 1, -0] : rng.unitVec3()), tMax: q % 3 === 0 ? rng.range(0, 40) : Infinity };
         batch.intersectRayBoxes(outT, ray, boxes);
         const want = new Map<number, number>();
         outT.forEach((t, i) => { if (t !== Infinity) want.set(i, t); });

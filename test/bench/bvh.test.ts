@@ -8,7 +8,9 @@
 import { describe, expect, it } from 'vitest';
 import * as bvh from '../../src/accel/bvh.js';
 import * as rb from '../../src/kernels/batch.js';
-import { aimedFromInside, bvhFamily, cameraRays, cullScene, grazingRays, missRows, nodesVisited, randomRays, regimes, sahCost, terrain, threeBVH, torusKnot } from '../../bench/bvh.js';
+import {
+  aimedFromInside, bvhFamily, cameraRays, cullScene, grazingRays, missRows, nodesVisited, randomRays, regimes, sahCost, terrain, threeBVH, torusKnot,
+} from '../../bench/bvh.js';
 import { icosphere } from '../../oracle/triangle.js';
 import { Rng } from '../../oracle/rng.js';
 

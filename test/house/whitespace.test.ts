@@ -9,7 +9,7 @@ import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { root } from '../../scripts/modules.js';
 
-const DIRS = ['src', 'test', 'bench', 'docs', 'scripts', '.ci'];
+const DIRS = ['src', 'oracle', 'test', 'bench', 'docs', 'scripts', '.ci'];
 // images, and the SVG charts that Vega writes
 const BINARY = /\.(png|jpe?g|gif|ico|wasm|tgz|svg)$/;
 const GENERATED = new Set(['docs/demo/demo.js', 'docs/demo/demo.js.map']);
@@ -20,7 +20,7 @@ const MAX_LINE = 160;
 const UNWRAPPED_DATA = /\.(json|html)$/;
 // Files that still have lines longer than MAX_LINE: each is to be wrapped and taken off this list,
 // which then goes.
-const LONG_LINES_PENDING = new Set(['bench/bvh.ts', 'src/accel/bvh.ts', 'test/accel/bvh.test.ts', 'test/bench/bvh.test.ts']);
+const LONG_LINES_PENDING = new Set(['bench/bvh.ts', 'src/accel/bvh.ts']);
 
 function textFiles(): string[] {
   const out = readdirSync(root, { withFileTypes: true })
