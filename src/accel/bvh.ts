@@ -327,6 +327,7 @@ interface Build {
   boxes: Float32Array; // per primitive, its outward-rounded float32 bounds
   cent: Float32Array; // per primitive, its float32 centroid
   order: Uint32Array; // the tree's own order, partitioned in place (boxes and centroids read through it)
+  bid: Uint8Array; // per primitive, its bin in the last binning of its node
   nodes: Float32Array;
   info: Uint32Array;
   used: number;
@@ -339,6 +340,7 @@ interface Build {
 // scratch of the binned SAH: per bin count and bounds, prefix areas
 const BIN_N = /*@__PURE__*/ new Float64Array(BINS);
 const BIN_B = /*@__PURE__*/ new Float64Array(6 * BINS);
+const BIN_C = /*@__PURE__*/ new Float64Array(6 * BINS); // per bin its centroids' bounds
 const RIGHT_A = /*@__PURE__*/ new Float64Array(BINS);
 const RIGHT_N = /*@__PURE__*/ new Float64Array(BINS);
 
@@ -388,29 +390,43 @@ function nodeBounds(order: Uint32Array, bx: Float32Array, c: Float32Array, start
 // The best split found so far by binAxis: cost, axis, bin.
 const BEST = /*@__PURE__*/ new Float64Array(3); // cost, axis, bin
 
-/** Bins the centroids of order[start, end) along `a` into `nb` bins and keeps the cheapest SAH split. */
-function binAxis(order: Uint32Array, bx: Float32Array, c: Float32Array, start: number, end: number, a: number, lo: number, scale: number, nb: number): void {
+/**
+ * Bins the centroids of order[start, end) along `a` into `nb` bins: per bin its count, its
+ * primitives' box and their centroids' bounds, and per primitive its bin (into `bid`, which the
+ * partition then reads); keeps the cheapest SAH split.
+ */
+function binAxis(order: Uint32Array, bx: Float32Array, c: Float32Array, bid: Uint8Array, start: number, end: number, a: number, lo: number, scale: number, nb: number): void {
   const n = end - start;
   for (let i = 0; i < nb; i++) {
     BIN_N[i] = 0;
     const g = 6 * i;
     BIN_B[g] = Infinity; BIN_B[g + 1] = Infinity; BIN_B[g + 2] = Infinity;
     BIN_B[g + 3] = -Infinity; BIN_B[g + 4] = -Infinity; BIN_B[g + 5] = -Infinity;
+    BIN_C[g] = Infinity; BIN_C[g + 1] = Infinity; BIN_C[g + 2] = Infinity;
+    BIN_C[g + 3] = -Infinity; BIN_C[g + 4] = -Infinity; BIN_C[g + 5] = -Infinity;
   }
-  const N = BIN_N, G = BIN_B;
+  const N = BIN_N, G = BIN_B, C = BIN_C;
   for (let k = start; k < end; k++) {
-    const p = order[k];
-    let i = ((c[3 * p + a] - lo) * scale) | 0;
+    const p = order[k], b = 6 * p, q = 3 * p;
+    const x0 = bx[b], y0 = bx[b + 1], z0 = bx[b + 2], x1 = bx[b + 3], y1 = bx[b + 4], z1 = bx[b + 5];
+    const cx = c[q], cy = c[q + 1], cz = c[q + 2];
+    let i = (((a === 0 ? cx : a === 1 ? cy : cz) - lo) * scale) | 0;
     if (i >= nb) i = nb - 1;
+    bid[p] = i;
     N[i]++;
-    const b = 6 * p, g = 6 * i;
-    let v = bx[b];
-    if (v < G[g]) G[g] = v;
-    v = bx[b + 1]; if (v < G[g + 1]) G[g + 1] = v;
-    v = bx[b + 2]; if (v < G[g + 2]) G[g + 2] = v;
-    v = bx[b + 3]; if (v > G[g + 3]) G[g + 3] = v;
-    v = bx[b + 4]; if (v > G[g + 4]) G[g + 4] = v;
-    v = bx[b + 5]; if (v > G[g + 5]) G[g + 5] = v;
+    const g = 6 * i;
+    if (x0 < G[g]) G[g] = x0;
+    if (y0 < G[g + 1]) G[g + 1] = y0;
+    if (z0 < G[g + 2]) G[g + 2] = z0;
+    if (x1 > G[g + 3]) G[g + 3] = x1;
+    if (y1 > G[g + 4]) G[g + 4] = y1;
+    if (z1 > G[g + 5]) G[g + 5] = z1;
+    if (cx < C[g]) C[g] = cx;
+    if (cy < C[g + 1]) C[g + 1] = cy;
+    if (cz < C[g + 2]) C[g + 2] = cz;
+    if (cx > C[g + 3]) C[g + 3] = cx;
+    if (cy > C[g + 4]) C[g + 4] = cy;
+    if (cz > C[g + 5]) C[g + 5] = cz;
   }
   // sweep from the right: area and count of bins i … nb − 1
   let rx0 = Infinity, ry0 = Infinity, rz0 = Infinity, rx1 = -Infinity, ry1 = -Infinity, rz1 = -Infinity, rn = 0;
@@ -465,11 +481,10 @@ function buildNode(B: Build, start: number, end: number, level: number, so: numb
       // along the longest centroid extent only (three axes cost three times the build for a
       // few percent of SAH cost; bench/bvh.ts reports both strategies' SAH cost)
       const a = ex >= ey ? (ex >= ez ? 0 : 2) : ey >= ez ? 1 : 2;
-      binAxis(order, B.boxes, c, start, end, a, a === 0 ? cx0 : a === 1 ? cy0 : cz0, nb / (a === 0 ? ex : a === 1 ? ey : ez), nb);
+      binAxis(order, B.boxes, c, B.bid, start, end, a, a === 0 ? cx0 : a === 1 ? cy0 : cz0, nb / (a === 0 ? ex : a === 1 ? ey : ez), nb);
       axis = BEST[1];
       if (axis >= 0) {
-        const lo = axis === 0 ? cx0 : axis === 1 ? cy0 : cz0, ext = axis === 0 ? ex : axis === 1 ? ey : ez;
-        split = partitionBins(order, c, axis, start, end, lo, nb / ext, nb, BEST[2], sl, sr);
+        split = partitionBins(order, B.bid, start, end, nb, BEST[2], sl, sr);
         ready = true;
       }
     } else if (n > B.leaf) {
@@ -499,36 +514,22 @@ function buildNode(B: Build, start: number, end: number, level: number, so: numb
 
 
 /**
- * Reorders order[start, end) so the primitives whose centroid falls in a bin below `bin` come
- * first, summing each side's centroid bounds as it goes, and its box from its bins', into LV at
- * `sl`, `sr`; returns the split.
+ * Reorders order[start, end) so the primitives of the bins below `bin` (their bins in `bid`) come
+ * first; the sides' boxes and centroid bounds are their bins' unions, into LV at `sl`, `sr`;
+ * returns the split.
  */
-function partitionBins(order: Uint32Array, c: Float32Array, axis: number, start: number, end: number, lo: number, scale: number, nb: number, bin: number, sl: number, sr: number): number {
-  let ax0 = Infinity, ay0 = Infinity, az0 = Infinity, ax1 = -Infinity, ay1 = -Infinity, az1 = -Infinity;
-  let bx0 = Infinity, by0 = Infinity, bz0 = Infinity, bx1 = -Infinity, by1 = -Infinity, bz1 = -Infinity;
+function partitionBins(order: Uint32Array, bid: Uint8Array, start: number, end: number, nb: number, bin: number, sl: number, sr: number): number {
   let i = start, j = end - 1;
   while (i <= j) {
-    const p = order[i], q = 3 * p;
-    const x = c[q], y = c[q + 1], z = c[q + 2];
-    let k = (((axis === 0 ? x : axis === 1 ? y : z) - lo) * scale) | 0;
-    if (k >= nb) k = nb - 1;
-    if (k < bin) {
-      if (x < ax0) ax0 = x; if (x > ax1) ax1 = x;
-      if (y < ay0) ay0 = y; if (y > ay1) ay1 = y;
-      if (z < az0) az0 = z; if (z > az1) az1 = z;
-      i++;
-    } else {
-      if (x < bx0) bx0 = x; if (x > bx1) bx1 = x;
-      if (y < by0) by0 = y; if (y > by1) by1 = y;
-      if (z < bz0) bz0 = z; if (z > bz1) bz1 = z;
-      order[i] = order[j]; order[j] = p;
-      j--;
-    }
+    const p = order[i];
+    if (bid[p] < bin) i++;
+    else { order[i] = order[j]; order[j] = p; j--; }
   }
   const L = LV;
-  // the children's boxes: unions of their bins' boxes (each bin's box is its primitives' union)
+  // each bin's box and centroid bounds are its primitives' unions
   for (let side = 0; side < 2; side++) {
     let x0 = Infinity, y0 = Infinity, z0 = Infinity, x1 = -Infinity, y1 = -Infinity, z1 = -Infinity;
+    let cx0 = Infinity, cy0 = Infinity, cz0 = Infinity, cx1 = -Infinity, cy1 = -Infinity, cz1 = -Infinity;
     for (let g = side === 0 ? 0 : 6 * bin, e = side === 0 ? 6 * bin : 6 * nb; g < e; g += 6) {
       if (BIN_B[g] < x0) x0 = BIN_B[g];
       if (BIN_B[g + 1] < y0) y0 = BIN_B[g + 1];
@@ -536,12 +537,17 @@ function partitionBins(order: Uint32Array, c: Float32Array, axis: number, start:
       if (BIN_B[g + 3] > x1) x1 = BIN_B[g + 3];
       if (BIN_B[g + 4] > y1) y1 = BIN_B[g + 4];
       if (BIN_B[g + 5] > z1) z1 = BIN_B[g + 5];
+      if (BIN_C[g] < cx0) cx0 = BIN_C[g];
+      if (BIN_C[g + 1] < cy0) cy0 = BIN_C[g + 1];
+      if (BIN_C[g + 2] < cz0) cz0 = BIN_C[g + 2];
+      if (BIN_C[g + 3] > cx1) cx1 = BIN_C[g + 3];
+      if (BIN_C[g + 4] > cy1) cy1 = BIN_C[g + 4];
+      if (BIN_C[g + 5] > cz1) cz1 = BIN_C[g + 5];
     }
     const d = side === 0 ? sl : sr;
     L[d] = x0; L[d + 1] = y0; L[d + 2] = z0; L[d + 3] = x1; L[d + 4] = y1; L[d + 5] = z1;
+    L[d + 6] = cx0; L[d + 7] = cy0; L[d + 8] = cz0; L[d + 9] = cx1; L[d + 10] = cy1; L[d + 11] = cz1;
   }
-  L[sl + 6] = ax0; L[sl + 7] = ay0; L[sl + 8] = az0; L[sl + 9] = ax1; L[sl + 10] = ay1; L[sl + 11] = az1;
-  L[sr + 6] = bx0; L[sr + 7] = by0; L[sr + 8] = bz0; L[sr + 9] = bx1; L[sr + 10] = by1; L[sr + 11] = bz1;
   return i;
 }
 
@@ -576,7 +582,7 @@ function newBuild(count: number, sah: boolean, leaf: number): Build {
   const nodes = new Float32Array(8 * Math.max(1, count));
   const order = new Uint32Array(count);
   for (let i = 0; i < count; i++) order[i] = i;
-  return { boxes: new Float32Array(6 * count), cent: new Float32Array(3 * count), order, nodes, info: uintView(nodes), used: 0, depth: 0, max: Math.max(1, 2 * count - 1), sah, leaf };
+  return { boxes: new Float32Array(6 * count), cent: new Float32Array(3 * count), order, bid: new Uint8Array(count), nodes, info: uintView(nodes), used: 0, depth: 0, max: Math.max(1, 2 * count - 1), sah, leaf };
 }
 
 /** The outward-rounded float32 box of triangle `i` into `out` at `6 · j`. */
