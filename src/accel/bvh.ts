@@ -357,7 +357,7 @@ function buildTree(B: Build, count: number): void {
 
 // The bounds of the nodes waiting to be built, a level's left and right child: of the node's
 // primitives (0–5) and of their centroids (6–11), 12 a node. A node gets them from its parent's
-// split (an SAH split from its bins and its partition), so a binned node spends no pass on them.
+// split (an SAH split from its bins), so a binned node spends no pass on them.
 let LV = /*@__PURE__*/ new Float64Array(24 * 64);
 function boundsAt(level: number, side: number): number {
   const so = 12 * (2 * level + side);
@@ -430,20 +430,28 @@ function binAxis(order: Uint32Array, bx: Float32Array, c: Float32Array, bid: Uin
   }
   // sweep from the right: area and count of bins i … nb − 1
   let rx0 = Infinity, ry0 = Infinity, rz0 = Infinity, rx1 = -Infinity, ry1 = -Infinity, rz1 = -Infinity, rn = 0;
+  let ra = 0;
   for (let i = nb - 1; i > 0; i--) {
-    const g = 6 * i;
-    if (BIN_B[g] < rx0) rx0 = BIN_B[g];
-    if (BIN_B[g + 1] < ry0) ry0 = BIN_B[g + 1];
-    if (BIN_B[g + 2] < rz0) rz0 = BIN_B[g + 2];
-    if (BIN_B[g + 3] > rx1) rx1 = BIN_B[g + 3];
-    if (BIN_B[g + 4] > ry1) ry1 = BIN_B[g + 4];
-    if (BIN_B[g + 5] > rz1) rz1 = BIN_B[g + 5];
-    rn += BIN_N[i];
+    const m = BIN_N[i];
+    if (m !== 0) { // an empty bin changes neither the union nor its area
+      const g = 6 * i;
+      if (BIN_B[g] < rx0) rx0 = BIN_B[g];
+      if (BIN_B[g + 1] < ry0) ry0 = BIN_B[g + 1];
+      if (BIN_B[g + 2] < rz0) rz0 = BIN_B[g + 2];
+      if (BIN_B[g + 3] > rx1) rx1 = BIN_B[g + 3];
+      if (BIN_B[g + 4] > ry1) ry1 = BIN_B[g + 4];
+      if (BIN_B[g + 5] > rz1) rz1 = BIN_B[g + 5];
+      rn += m;
+      ra = halfArea(rx0, ry0, rz0, rx1, ry1, rz1);
+    }
     RIGHT_N[i] = rn;
-    RIGHT_A[i] = rn > 0 ? halfArea(rx0, ry0, rz0, rx1, ry1, rz1) : 0;
+    RIGHT_A[i] = ra;
   }
   let lx0 = Infinity, ly0 = Infinity, lz0 = Infinity, lx1 = -Infinity, ly1 = -Infinity, lz1 = -Infinity, ln = 0;
   for (let i = 0; i < nb - 1; i++) {
+    const m = BIN_N[i];
+    // an empty bin moves no primitive: the same split as the bin before it
+    if (m === 0) continue;
     const g = 6 * i;
     if (BIN_B[g] < lx0) lx0 = BIN_B[g];
     if (BIN_B[g + 1] < ly0) ly0 = BIN_B[g + 1];
@@ -451,8 +459,8 @@ function binAxis(order: Uint32Array, bx: Float32Array, c: Float32Array, bid: Uin
     if (BIN_B[g + 3] > lx1) lx1 = BIN_B[g + 3];
     if (BIN_B[g + 4] > ly1) ly1 = BIN_B[g + 4];
     if (BIN_B[g + 5] > lz1) lz1 = BIN_B[g + 5];
-    ln += BIN_N[i];
-    if (ln === 0 || ln === n) continue;
+    ln += m;
+    if (ln === n) continue;
     const cost = halfArea(lx0, ly0, lz0, lx1, ly1, lz1) * ln + RIGHT_A[i + 1] * RIGHT_N[i + 1];
     if (cost < BEST[0]) { BEST[0] = cost; BEST[1] = a; BEST[2] = i + 1; }
   }
