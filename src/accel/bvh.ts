@@ -483,8 +483,9 @@ function buildNode(B: Build, start: number, end: number, level: number, so: numb
       // binned SAH (Wald 2007): cost A_l·N_l + A_r·N_r against the leaf's A·(N − 1)
       BEST[0] = n <= B.leaf ? halfArea(L[so], L[so + 1], L[so + 2], L[so + 3], L[so + 4], L[so + 5]) * (n - 1) : Infinity;
       BEST[1] = -1; BEST[2] = 0;
-      // fewer bins for few primitives (the per-node constant cost dominates the small nodes)
-      const nb = n < BINS ? (n < 4 ? 4 : n) : BINS;
+      // fewer bins for fewer primitives: a bin is a constant cost a node, much of a small node's
+      // (the bvh bench family reports the SAH cost this gives up)
+      const nb = n < 64 ? 8 : n < 1024 ? 12 : BINS;
       const cx0 = L[so + 6], cy0 = L[so + 7], cz0 = L[so + 8];
       // along the longest centroid extent only (three axes cost three times the build for a
       // few percent of SAH cost; bench/bvh.ts reports both strategies' SAH cost)
