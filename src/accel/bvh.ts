@@ -113,7 +113,8 @@ export interface BVHJSON {
 function inspectTree(this: MeshBVH | BoxBVH): string {
   const f = this.nodes, n = f.length / 8;
   const what = this.kind === 'mesh' ? (this.count === 1 ? 'triangle' : 'triangles') : this.count === 1 ? 'box' : 'boxes';
-  const box = this.count === 0 ? 'empty' : `[${[0, 1, 2].map((k) => formatNumber(f[k])).join(', ')}] … [${[3, 4, 5].map((k) => formatNumber(f[k])).join(', ')}]`;
+  const corner = (k0: number): string => `[${[k0, k0 + 1, k0 + 2].map((k) => formatNumber(f[k])).join(', ')}]`;
+  const box = this.count === 0 ? 'empty' : `${corner(0)} … ${corner(3)}`;
   return `${this.kind === 'mesh' ? 'MeshBVH' : 'BoxBVH'} { ${this.count} ${what}, ${n} ${n === 1 ? 'node' : 'nodes'}, depth ${this.depth}, root: ${box} }`;
 }
 
@@ -140,14 +141,20 @@ function treeJSON(t: MeshBVH | BoxBVH): BVHJSON {
  * (children after their parent, leaf ranges and `order` within the primitives), not the bounds:
  * `TypeError`/`RangeError`. Each class reads its primitives (so neither class ships the other).
  */
-const TREE_JSON: { nodes: Float32Array; order: Uint32Array; count: number; depth: number; json: Record<string, unknown> } = { nodes: /*@__PURE__*/ new Float32Array(0), order: /*@__PURE__*/ new Uint32Array(0), count: 0, depth: 0, json: {} };
+const TREE_JSON: { nodes: Float32Array; order: Uint32Array; count: number; depth: number; json: Record<string, unknown> } = {
+  nodes: /*@__PURE__*/ new Float32Array(0), order: /*@__PURE__*/ new Uint32Array(0), count: 0, depth: 0, json: {},
+};
 function treeFromJSON(json: unknown, kind: 'mesh' | 'boxes'): void {
   const where = kind === 'mesh' ? 'MeshBVH.fromJSON' : 'BoxBVH.fromJSON';
   const o = jsonObject(json, where);
   if (o.kind !== kind) throw new RangeError(`${where}: json.kind must be '${kind}', got ${String(o.kind)}`);
   const count = o.count, depth = o.depth;
-  if (typeof count !== 'number' || !Number.isInteger(count) || count < 0) throw new RangeError(`${where}: json.count must be a non-negative integer, got ${String(count)}`);
-  if (typeof depth !== 'number' || !Number.isInteger(depth) || depth < 0) throw new RangeError(`${where}: json.depth must be a non-negative integer, got ${String(depth)}`);
+  if (typeof count !== 'number' || !Number.isInteger(count) || count < 0) {
+    throw new RangeError(`${where}: json.count must be a non-negative integer, got ${String(count)}`);
+  }
+  if (typeof depth !== 'number' || !Number.isInteger(depth) || depth < 0) {
+    throw new RangeError(`${where}: json.depth must be a non-negative integer, got ${String(depth)}`);
+  }
   const links = o.links;
   if (!Array.isArray(links) || links.length === 0 || links.length % 2 !== 0) throw new TypeError(`${where}: json.links must be an array of 2 integers a node`);
   const n = links.length / 2;
@@ -157,9 +164,13 @@ function treeFromJSON(json: unknown, kind: 'mesh' | 'boxes'): void {
   for (let i = 0; i < n; i++) {
     for (let k = 0; k < 6; k++) nodes[8 * i + k] = b[6 * i + k];
     const a = links[2 * i], w = links[2 * i + 1];
-    if (!Number.isInteger(a) || !Number.isInteger(w) || a < 0 || w < 0 || a > 0xffffffff || w > 0xffffffff) throw new RangeError(`${where}: json.links[${2 * i}..${2 * i + 1}] must be uint32 integers`);
+    if (!Number.isInteger(a) || !Number.isInteger(w) || a < 0 || w < 0 || a > 0xffffffff || w > 0xffffffff) {
+      throw new RangeError(`${where}: json.links[${2 * i}..${2 * i + 1}] must be uint32 integers`);
+    }
     const leaf = (w & LEAF) !== 0;
-    if (leaf ? a + (w & 0x7fffffff) > count : i + 1 >= n || a <= i + 1 || a >= n || w > 2) throw new RangeError(`${where}: json.links[${2 * i}..${2 * i + 1}] must be a leaf range within count or children after node ${i}`);
+    if (leaf ? a + (w & 0x7fffffff) > count : i + 1 >= n || a <= i + 1 || a >= n || w > 2) {
+      throw new RangeError(`${where}: json.links[${2 * i}..${2 * i + 1}] must be a leaf range within count or children after node ${i}`);
+    }
     u[8 * i + 6] = a; u[8 * i + 7] = w;
   }
   TREE_JSON.nodes = nodes; TREE_JSON.order = order; TREE_JSON.count = count; TREE_JSON.depth = depth; TREE_JSON.json = o;
@@ -170,7 +181,9 @@ function fromJSONIntegers(json: unknown, n: number, below: number, where: string
   if (json.length !== n) throw new RangeError(`${where}: json.${name} must have ${n} entries, got ${json.length}`);
   for (let i = 0; i < n; i++) {
     const v = json[i];
-    if (typeof v !== 'number' || !Number.isInteger(v) || v < 0 || v >= below) throw new RangeError(`${where}: json.${name}[${i}] must be an integer in [0, ${below}), got ${String(v)}`);
+    if (typeof v !== 'number' || !Number.isInteger(v) || v < 0 || v >= below) {
+      throw new RangeError(`${where}: json.${name}[${i}] must be an integer in [0, ${below}), got ${String(v)}`);
+    }
   }
   return json as number[];
 }
@@ -295,7 +308,11 @@ function checkFinite(where: string, name: string, a: ArrayLike<unknown>, n: numb
   if (a instanceof Float32Array) {
     // float32 values: only NaN (and ±Infinity unless allowed) can fail, found by the loop below
     let ok = true;
-    if (allowInfinite) { for (let i = 0; i < n; i++) if (a[i] !== a[i]) { ok = false; break; } } else { for (let i = 0; i < n; i++) if (a[i] - a[i] !== 0) { ok = false; break; } }
+    if (allowInfinite) {
+      for (let i = 0; i < n; i++) if (a[i] !== a[i]) { ok = false; break; }
+    } else {
+      for (let i = 0; i < n; i++) if (a[i] - a[i] !== 0) { ok = false; break; }
+    }
     if (ok) return;
   }
   const typed = ArrayBuffer.isView(a);
@@ -313,7 +330,9 @@ function checkFinite(where: string, name: string, a: ArrayLike<unknown>, n: numb
 
 function checkOptions(where: string, options: BVHOptions | undefined): { sah: boolean; leaf: number } {
   if (options === undefined) return { sah: true, leaf: 4 };
-  if (options === null || typeof options !== 'object') throw new TypeError(`${where}: options must be an object, got ${options === null ? 'null' : typeof options}`);
+  if (options === null || typeof options !== 'object') {
+    throw new TypeError(`${where}: options must be an object, got ${options === null ? 'null' : typeof options}`);
+  }
   const s = options.strategy;
   if (s !== undefined && s !== 'sah' && s !== 'center') throw new RangeError(`${where}: options.strategy must be 'sah' or 'center', got ${String(s)}`);
   const m = options.maxLeafSize;
@@ -402,7 +421,9 @@ const BEST = /*@__PURE__*/ new Float64Array(3); // cost, axis, bin
  * primitives' box and their centroids' bounds, and per primitive its bin (into `bid`, which the
  * partition then reads); keeps the cheapest SAH split.
  */
-function binAxis(order: Uint32Array, bx: Float32Array, c: Float32Array, bid: Uint8Array, start: number, end: number, a: number, lo: number, scale: number, nb: number): void {
+function binAxis(
+  order: Uint32Array, bx: Float32Array, c: Float32Array, bid: Uint8Array, start: number, end: number, a: number, lo: number, scale: number, nb: number,
+): void {
   const n = end - start;
   for (let i = 0; i < nb; i++) {
     BIN_N[i] = 0;
@@ -571,7 +592,9 @@ function partitionBins(order: Uint32Array, bid: Uint8Array, start: number, end: 
  * Reorders order[start, end) so the primitives whose centroid coordinate is below `mid` come first, then
  * sums each side's bounds into LV at `sl`, `sr` (a pass over small nodes only in an SAH build).
  */
-function partitionBelow(order: Uint32Array, bx: Float32Array, c: Float32Array, axis: number, start: number, end: number, mid: number, sl: number, sr: number): number {
+function partitionBelow(
+  order: Uint32Array, bx: Float32Array, c: Float32Array, axis: number, start: number, end: number, mid: number, sl: number, sr: number,
+): number {
   let i = start, j = end - 1;
   while (i <= j) {
     const p = order[i];
@@ -598,7 +621,10 @@ function newBuild(count: number, sah: boolean, leaf: number): Build {
   const nodes = new Float32Array(8 * Math.max(1, count));
   const order = new Uint32Array(count);
   for (let i = 0; i < count; i++) order[i] = i;
-  return { boxes: new Float32Array(6 * count), cent: new Float32Array(3 * count), order, bid: new Uint8Array(count), nodes, info: uintView(nodes), used: 0, depth: 0, max: Math.max(1, 2 * count - 1), sah, leaf };
+  return {
+    boxes: new Float32Array(6 * count), cent: new Float32Array(3 * count), order, bid: new Uint8Array(count), nodes, info: uintView(nodes),
+    used: 0, depth: 0, max: Math.max(1, 2 * count - 1), sah, leaf,
+  };
 }
 
 /** The outward-rounded float32 box of triangle `i` into `out` at `6 · j`. */
@@ -635,7 +661,9 @@ function centroids(B: Build, count: number): void {
  * range or not an integer, a position beyond float32's range, a bad option.
  */
 // Wald, "On fast Construction of SAH-based Bounding Volume Hierarchies", IEEE RT 2007 (binning).
-export function fromTriangles(positions: ReadonlyNumArray | Iterable<number>, indices?: ReadonlyNumArray | Iterable<number> | null, options?: BVHOptions): MeshBVH {
+export function fromTriangles(
+  positions: ReadonlyNumArray | Iterable<number>, indices?: ReadonlyNumArray | Iterable<number> | null, options?: BVHOptions,
+): MeshBVH {
   const where = 'bvh.fromTriangles';
   const P = checkArray(where, 'positions', positions);
   if (P.length % 3 !== 0) throw new RangeError(`${where}: positions length must be a multiple of 3, got ${P.length}`);
@@ -652,7 +680,9 @@ export function fromTriangles(positions: ReadonlyNumArray | Iterable<number>, in
     if (I instanceof Uint32Array || I instanceof Uint16Array || I instanceof Uint8Array) for (let i = 0; i < I.length; i++) if (I[i] > mx) mx = I[i];
     if (mx < 0 || mx >= vertices) for (let i = 0; i < I.length; i++) {
       const v = I[i];
-      if ((!typed && typeof v !== 'number') || v !== v) throw new TypeError(`${where}: indices[${i}] must be a number, got ${typeof v === 'number' ? v : typeof v}`);
+      if ((!typed && typeof v !== 'number') || v !== v) {
+        throw new TypeError(`${where}: indices[${i}] must be a number, got ${typeof v === 'number' ? v : typeof v}`);
+      }
       if (!Number.isInteger(v) || (v as number) < 0 || (v as number) >= vertices) {
         throw new RangeError(`${where}: indices[${i}] must be an integer vertex index in [0, ${vertices}), got ${String(v)}`);
       }
@@ -722,7 +752,9 @@ export function fromData(data: BVHData): MeshBVH | BoxBVH {
   const where = 'bvh.fromData';
   if (data === null || typeof data !== 'object') throw new TypeError(`${where}: data must be a tree's data, got ${data === null ? 'null' : typeof data}`);
   const { nodes, order, count, depth } = data;
-  if (!(nodes instanceof Float32Array) || nodes.length % 8 !== 0 || nodes.length === 0) throw new TypeError(`${where}: data.nodes must be a Float32Array of 8 floats a node`);
+  if (!(nodes instanceof Float32Array) || nodes.length % 8 !== 0 || nodes.length === 0) {
+    throw new TypeError(`${where}: data.nodes must be a Float32Array of 8 floats a node`);
+  }
   if (!(order instanceof Uint32Array) || order.length !== count) throw new TypeError(`${where}: data.order must be a Uint32Array of data.count entries`);
   if (!Number.isInteger(depth) || depth < 0) throw new RangeError(`${where}: data.depth must be a non-negative integer, got ${String(depth)}`);
   if (data.kind === 'mesh') {
@@ -749,7 +781,9 @@ export function refit<T extends MeshBVH | BoxBVH>(tree: T, positionsOrBoxes?: Re
   const mesh = tree.kind === 'mesh';
   const old = mesh ? (tree as MeshBVH).positions : (tree as BoxBVH).boxes;
   const src = positionsOrBoxes ?? old;
-  if (src !== old && src.length !== old.length) throw new RangeError(`bvh.refit: ${mesh ? 'positions' : 'boxes'} must have ${old.length} elements, got ${src.length}`);
+  if (src !== old && src.length !== old.length) {
+    throw new RangeError(`bvh.refit: ${mesh ? 'positions' : 'boxes'} must have ${old.length} elements, got ${src.length}`);
+  }
   const f = tree.nodes, u = tree.nodeInfo, order = tree.order, I = mesh ? (tree as MeshBVH).indices : null;
   for (let node = f.length / 8 - 1; node >= 0; node--) {
     const o = 8 * node, w = u[o + 7];
@@ -771,7 +805,9 @@ export function refit<T extends MeshBVH | BoxBVH>(tree: T, positionsOrBoxes?: Re
         } else {
           const b = 6 * p;
           const a0 = src[b], a1 = src[b + 1], a2 = src[b + 2], a3 = src[b + 3], a4 = src[b + 4], a5 = src[b + 5];
-          if (a0 !== a0 || a1 !== a1 || a2 !== a2 || a3 !== a3 || a4 !== a4 || a5 !== a5) throw new TypeError(`bvh.refit: boxes[${b}..${b + 5}] must be numbers, not NaN`);
+          if (a0 !== a0 || a1 !== a1 || a2 !== a2 || a3 !== a3 || a4 !== a4 || a5 !== a5) {
+            throw new TypeError(`bvh.refit: boxes[${b}..${b + 5}] must be numbers, not NaN`);
+          }
           if (a0 < x0) x0 = a0; if (a1 < y0) y0 = a1; if (a2 < z0) z0 = a2;
           if (a3 > x1) x1 = a3; if (a4 > y1) y1 = a4; if (a5 > z1) z1 = a5;
         }
@@ -781,7 +817,8 @@ export function refit<T extends MeshBVH | BoxBVH>(tree: T, positionsOrBoxes?: Re
       // a finite coordinate beyond float32's range would make an infinite node box
       if ((f[o] === -Infinity && x0 > -Infinity) || (f[o + 1] === -Infinity && y0 > -Infinity) || (f[o + 2] === -Infinity && z0 > -Infinity) ||
         (f[o + 3] === Infinity && x1 < Infinity) || (f[o + 4] === Infinity && y1 < Infinity) || (f[o + 5] === Infinity && z1 < Infinity)) {
-        throw new RangeError(`bvh.refit: a coordinate of ${mesh ? 'triangle' : 'box'} ${order[first]}…${order[last - 1]} is beyond the float32 range (±3.4028235e38)`);
+        const what = `${mesh ? 'triangle' : 'box'} ${order[first]}…${order[last - 1]}`;
+        throw new RangeError(`bvh.refit: a coordinate of ${what} is beyond the float32 range (±3.4028235e38)`);
       }
     } else {
       const l = o + 8, r = 8 * u[o + 6];

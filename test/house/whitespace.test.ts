@@ -18,9 +18,6 @@ const MAX_LINE = 160;
 // Not held to MAX_LINE, as data: JSON (Biome formats it, one value a line, and a JSON string cannot be
 // broken), and HTML (a line break in markup is not neutral: between inline elements it renders as a space).
 const UNWRAPPED_DATA = /\.(json|html)$/;
-// Files that still have lines longer than MAX_LINE: each is to be wrapped and taken off this list,
-// which then goes.
-const LONG_LINES_PENDING = new Set(['bench/bvh.ts', 'src/accel/bvh.ts']);
 
 function textFiles(): string[] {
   const out = readdirSync(root, { withFileTypes: true })
@@ -72,12 +69,10 @@ describe('text files follow .editorconfig', () => {
     expect(bad).toEqual([]);
   });
 
-  it('no line longer than 160 columns outside Markdown, JSON and HTML, but in the files still pending', () => {
+  it('no line longer than 160 columns outside Markdown, JSON and HTML', () => {
     const files = textFiles().filter((f) => !f.endsWith('.md') && !UNWRAPPED_DATA.test(f));
-    const long = files.filter((f) => longLines(readFileSync(join(root, f), 'utf8')).length > 0);
-    expect(long.filter((f) => !LONG_LINES_PENDING.has(f))).toEqual([]);
-    // a pending file that has been wrapped comes off the list
-    expect([...LONG_LINES_PENDING].filter((f) => !long.includes(f))).toEqual([]);
+    expect(files.length).toBeGreaterThan(100);
+    expect(files.filter((f) => longLines(readFileSync(join(root, f), 'utf8')).length > 0)).toEqual([]);
   });
 
   it('counts a line of 160 columns as fine and one of 161 as long, in code points', () => {
