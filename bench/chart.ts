@@ -275,7 +275,7 @@ interface PlotOptions {
 
 const PLOT_WIDTH = 620;
 const PLOT_HEIGHT = 236;
-const STRIP = 30;
+const STRIP = 48;
 const GREEN = '#1d5e33';
 const RED = '#9b1c1c';
 

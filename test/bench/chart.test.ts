@@ -94,7 +94,11 @@ describe('charts of the published results', async () => {
   it("the x ticks of a narrow time range lie inside the data's span (ray–triangle watertightness)", () => {
     const f = figures.find((x) => x.name === 'ray-triangle-watertightness')!;
     const times = chartRows(published).filter((r) => r.family === 'ray–triangle watertightness').map((r) => r.time);
-    const ticks = f.boxes.filter((b) => b.kind === 'text' && /^\d+(\.\d+)?$/.test(b.text!) && b.y > 300 && b.y < 420).map((b) => Number(b.text));
+    // the x tick labels: the numbers in the band just above the x axis title
+    const title = f.boxes.find((b) => b.kind === 'text' && /^time per call/.test(b.text ?? ''))!;
+    const ticks = f.boxes
+      .filter((b) => b.kind === 'text' && /^\d+(\.\d+)?$/.test(b.text!) && b.y < title.y && b.y > title.y - 40)
+      .map((b) => Number(b.text));
     expect(ticks.filter((t) => t >= Math.min(...times) && t <= Math.max(...times)).length).toBeGreaterThanOrEqual(3);
   });
 });
