@@ -107,7 +107,8 @@ export function barycentric<T extends NumArray>(out: T, p: ReadonlyNumArray, a: 
   const nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
   const nn = nx * nx + ny * ny + nz * nz;
   if (!(nn > 0)) return barycentricDegenerate(out, p, a, b, c);
-  // sub-triangles p b c (weight of a) and p c a (weight of b), p a b (weight of c)
+  // sub-triangles p b c (weight of a) and p c a (weight of b), p a b (weight of c); keep in sync with
+  // closestPoint's region weights (test/geometry/triangle.test.ts "closestPoint decides its region by barycentric's weights")
   const pax = ax - px, pay = ay - py, paz = az - pz;
   const pbx = bx - px, pby = by - py, pbz = bz - pz;
   const pcx = cx - px, pcy = cy - py, pcz = cz - pz;
