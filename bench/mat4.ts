@@ -86,6 +86,12 @@ function speed(): SpeedCase[] {
     tEul.push(new THREE.Euler(ang[i][0], ang[i][1], ang[i][2], 'ZYX'));
   }
   const out = new Float32Array(16), q = new Float32Array(4);
+  // quaternions (not unit: both libraries normalize or assume as documented), translations, scales
+  const rq = new Rng(37), Q: Float32Array[] = [], V: Float32Array[] = [], S: Float32Array[] = [];
+  for (let i = 0; i < POOL; i++) {
+    Q.push(Float32Array.of(rq.range(-1, 1), rq.range(-1, 1), rq.range(-1, 1), rq.range(-1, 1)));
+    V.push(rq.vec3(-10, 10)); S.push(rq.vec3(0.5, 2));
+  }
   const tOut = new THREE.Matrix4();
   const RAD2DEG = 180 / Math.PI;
   const near = 0.1, far = 100;
@@ -131,6 +137,13 @@ function speed(): SpeedCase[] {
     { op: 'mat4.fromEuler', method: 'quat.fromEuler + mat4.fromQuat', lib: 'wgpu-matrix', calls: POOL,
       fn: () => { for (let i = 0; i < POOL; i++) { const a = ang[i]; wQuat.fromEuler(a[0], a[1], a[2], 'zyx', q); wMat4.fromQuat(q,
       out); } do_not_optimize(out); } },
+
+    { op: 'mat4.fromRotationTranslationScale', method: 'fromRotationTranslationScale', lib: 'raymath', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) rm.fromRotationTranslationScale(out, Q[i], V[i], S[i]); do_not_optimize(out); } },
+    { op: 'mat4.fromRotationTranslationScale', method: 'fromQuat', lib: 'raymath', calls: POOL, note: 'rotation only',
+      fn: () => { for (let i = 0; i < POOL; i++) rm.fromQuat(out, Q[i]); do_not_optimize(out); } },
+    { op: 'mat4.fromRotationTranslationScale', method: 'mat4.fromRotationTranslationScale', lib: 'gl-matrix', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) glMat4.fromRotationTranslationScale(out, Q[i], V[i], S[i]); do_not_optimize(out); } },
 
     { op: 'mat4.perspective', method: 'perspective', lib: 'raymath', calls: POOL,
       fn: () => { for (let i = 0; i < POOL; i++) rm.perspective(out, fov[i], asp[i], near, far); do_not_optimize(out); } },

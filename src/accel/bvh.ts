@@ -421,9 +421,8 @@ const BEST = /*@__PURE__*/ new Float64Array(3); // cost, axis, bin
  * primitives' box and their centroids' bounds, and per primitive its bin (into `bid`, which the
  * partition then reads); keeps the cheapest SAH split.
  */
-function binAxis(
-  order: Uint32Array, bx: Float32Array, c: Float32Array, bid: Uint8Array, start: number, end: number, a: number, lo: number, scale: number, nb: number,
-): void {
+function binAxis(B: Build, start: number, end: number, a: number, lo: number, scale: number, nb: number): void {
+  const order = B.order, bx = B.boxes, c = B.cent, bid = B.bid;
   const n = end - start;
   for (let i = 0; i < nb; i++) {
     BIN_N[i] = 0;
@@ -518,7 +517,7 @@ function buildNode(B: Build, start: number, end: number, level: number, so: numb
       // along the longest centroid extent only (three axes cost three times the build for a
       // few percent of SAH cost; bench/bvh.ts reports both strategies' SAH cost)
       const a = ex >= ey ? (ex >= ez ? 0 : 2) : ey >= ez ? 1 : 2;
-      binAxis(order, B.boxes, c, B.bid, start, end, a, a === 0 ? cx0 : a === 1 ? cy0 : cz0, nb / (a === 0 ? ex : a === 1 ? ey : ez), nb);
+      binAxis(B, start, end, a, a === 0 ? cx0 : a === 1 ? cy0 : cz0, nb / (a === 0 ? ex : a === 1 ? ey : ez), nb);
       axis = BEST[1];
       if (axis >= 0) {
         split = partitionBins(order, B.bid, start, end, nb, BEST[2], sl, sr);
@@ -528,7 +527,7 @@ function buildNode(B: Build, start: number, end: number, level: number, so: numb
       // centre split: the middle of the longest centroid extent
       axis = ex >= ey ? (ex >= ez ? 0 : 2) : ey >= ez ? 1 : 2;
       const mid = axis === 0 ? L[so + 6] + ex / 2 : axis === 1 ? L[so + 7] + ey / 2 : L[so + 8] + ez / 2;
-      split = partitionBelow(order, B.boxes, c, axis, start, end, mid, sl, sr);
+      split = partitionBelow(B, axis, start, end, mid, sl, sr);
       ready = true;
     }
   }
@@ -592,9 +591,8 @@ function partitionBins(order: Uint32Array, bid: Uint8Array, start: number, end: 
  * Reorders order[start, end) so the primitives whose centroid coordinate is below `mid` come first, then
  * sums each side's bounds into LV at `sl`, `sr` (a pass over small nodes only in an SAH build).
  */
-function partitionBelow(
-  order: Uint32Array, bx: Float32Array, c: Float32Array, axis: number, start: number, end: number, mid: number, sl: number, sr: number,
-): number {
+function partitionBelow(B: Build, axis: number, start: number, end: number, mid: number, sl: number, sr: number): number {
+  const order = B.order, bx = B.boxes, c = B.cent;
   let i = start, j = end - 1;
   while (i <= j) {
     const p = order[i];

@@ -447,6 +447,7 @@ function fromEulerZXY<T extends NumArray>(out: T, x: number, y: number, z: numbe
 
 // Writes the rotation (columns (m00, m01, m02), (m10, m11, m12), (m20, m21, m22)) and the rest of the
 // identity; `+ 0` turns the −0 of products with a zero sine into +0 and changes nothing else.
+// 10 positional parameters: a record measured slower here (bench family mat4)
 function setRotation3<T extends NumArray>(
   out: T, m00: number, m01: number, m02: number, m10: number, m11: number, m12: number, m20: number, m21: number, m22: number,
 ): T {
@@ -502,6 +503,7 @@ export function fromRotationTranslationScale<T extends NumArray>(out: T, q: Read
   return fromRotationTranslationScaleValues(out, q[0], q[1], q[2], q[3], v[0], v[1], v[2], s[0], s[1], s[2]);
 }
 
+// 11 positional parameters: a record measured slower here (bench family mat4)
 function fromRotationTranslationScaleValues<T extends NumArray>(
   out: T, x: number, y: number, z: number, w: number, tx: number, ty: number, tz: number, sx: number, sy: number, sz: number,
 ): T {
