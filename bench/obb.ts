@@ -1,6 +1,7 @@
 /**
  * Oriented boxes: OBB–OBB (raymath's robust 15-axis test, the same test without its robustness
- * fix, three's OBB.intersectsOBB) and ray–OBB (projection onto the axes vs three's 4×4 inverse).
+ * fix, three's OBB.intersectsOBB) and ray–OBB (projection onto the axes vs three's 4×4 inverse);
+ * raymath's OBB–AABB test, transform and fromAABB are timed alone.
  * Error: false-result rate against the float64 separation oracle on random, nearly parallel and
  * adversarial float32 beam pairs (oracle/obb.ts).
  */
@@ -102,7 +103,21 @@ function speed(): SpeedCase[] {
     tRays.push(new THREE.Ray(new THREE.Vector3(o[0], o[1], o[2]), new THREE.Vector3(d[0], d[1], d[2])));
   }
   const hit = new THREE.Vector3();
+  // the B boxes as axis-aligned boxes (their own axes dropped), and affine maps for transform and fromAABB
+  const rm = new Rng(73), boxes: { min: Float32Array; max: Float32Array }[] = [], M: Float32Array[] = [];
+  for (let i = 0; i < POOL; i++) {
+    const c = B[i].center, e = B[i].halfExtents;
+    boxes.push({ min: Float32Array.of(c[0] - e[0], c[1] - e[1], c[2] - e[2]), max: Float32Array.of(c[0] + e[0], c[1] + e[1], c[2] + e[2]) });
+    M.push(rm.affine());
+  }
+  const outBox = ro.create();
   return [
+    { op: 'obb.intersectsAABB', method: 'intersectsAABB', lib: 'raymath', calls: POOL,
+      fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += ro.intersectsAABB(A[i], boxes[i]) ? 1 : 0; do_not_optimize(s); } },
+    { op: 'obb.transform', method: 'transform', lib: 'raymath', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) ro.transform(outBox, A[i], M[i]); do_not_optimize(outBox); } },
+    { op: 'obb.transform', method: 'fromAABB', lib: 'raymath', calls: POOL,
+      fn: () => { for (let i = 0; i < POOL; i++) ro.fromAABB(outBox, boxes[i], M[i]); do_not_optimize(outBox); } },
     { op: 'obb.intersects', method: 'intersects', lib: 'raymath', calls: POOL, note: 'overlapping pairs (all 15 axes)',
       fn: () => { let s = 0; for (let i = 0; i < POOL; i++) s += ro.intersects(A[i], B[i]) ? 1 : 0; do_not_optimize(s); } },
     { op: 'obb.intersects', method: 'SAT without fix', lib: 'bench', calls: POOL,

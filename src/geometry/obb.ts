@@ -103,20 +103,22 @@ export function isEmpty(o: OBBLike): boolean {
 // ---------------------------------------------------------------------------------------------
 // Separating-axis test
 
+// overlapInFrameOfA's frame: B's centre in A's frame (t0, t1, t2) at 0..2, A's half extents (ea0, ea1, ea2) at 3..5.
+const SAT_FRAME = /*@__PURE__*/ new Float64Array(6);
+
 /**
  * The 15-axis separating-axis test with box B given in the frame of box A: column j of R
- * (`r0j, r1j, r2j`) is B's axis j in A's coordinates, (t0, t1, t2) is B's centre minus A's centre
- * in A's coordinates. Used by {@link intersectsAABB}; {@link intersects} inlines the same body.
+ * (`r0j, r1j, r2j` at `R[3j..]`) is B's axis j in A's coordinates, S (SAT_FRAME's layout) holds B's
+ * centre minus A's centre in A's coordinates and A's half extents, `eb` B's half extents.
+ * Used by {@link intersectsAABB}; {@link intersects} inlines the same body.
  * A NaN anywhere makes every test fail to separate: the result is then `true`.
  */
 // Ericson, Real-Time Collision Detection (2005) §4.4.1; edge radii of B from the minors of R.
 // keep in sync with src/geometry/obb.ts:intersects (its inlined copy of this body); checked bit for
 // bit by test/geometry/obb.test.ts "the inlined SAT and overlapInFrameOfA agree bit for bit".
-function overlapInFrameOfA(
-  r00: number, r10: number, r20: number, r01: number, r11: number, r21: number, r02: number, r12: number, r22: number,
-  t0: number, t1: number, t2: number,
-  ea0: number, ea1: number, ea2: number, eb0: number, eb1: number, eb2: number,
-): boolean {
+function overlapInFrameOfA(R: ReadonlyNumArray, S: Float64Array, eb: ReadonlyNumArray): boolean {
+  const r00 = R[0], r10 = R[1], r20 = R[2], r01 = R[3], r11 = R[4], r21 = R[5], r02 = R[6], r12 = R[7], r22 = R[8];
+  const t0 = S[0], t1 = S[1], t2 = S[2], ea0 = S[3], ea1 = S[4], ea2 = S[5], eb0 = eb[0], eb1 = eb[1], eb2 = eb[2];
   const q00 = r00 < 0 ? -r00 : r00, q01 = r01 < 0 ? -r01 : r01, q02 = r02 < 0 ? -r02 : r02;
   const q10 = r10 < 0 ? -r10 : r10, q11 = r11 < 0 ? -r11 : r11, q12 = r12 < 0 ? -r12 : r12;
   const q20 = r20 < 0 ? -r20 : r20, q21 = r21 < 0 ? -r21 : r21, q22 = r22 < 0 ? -r22 : r22;
@@ -259,11 +261,10 @@ export function intersectsAABB(o: OBBLike, box: AABBLike): boolean {
   const x0 = lo[0], y0 = lo[1], z0 = lo[2], x1 = hi[0], y1 = hi[1], z1 = hi[2];
   if (!(x0 <= x1 && y0 <= y1 && z0 <= z1)) return false;
   if (!(h[0] >= 0 && h[1] >= 0 && h[2] >= 0)) return false;
-  return overlapInFrameOfA(
-    m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8],
-    c[0] - 0.5 * (x0 + x1), c[1] - 0.5 * (y0 + y1), c[2] - 0.5 * (z0 + z1),
-    0.5 * (x1 - x0), 0.5 * (y1 - y0), 0.5 * (z1 - z0), h[0], h[1], h[2],
-  );
+  const S = SAT_FRAME;
+  S[0] = c[0] - 0.5 * (x0 + x1); S[1] = c[1] - 0.5 * (y0 + y1); S[2] = c[2] - 0.5 * (z0 + z1);
+  S[3] = 0.5 * (x1 - x0); S[4] = 0.5 * (y1 - y0); S[5] = 0.5 * (z1 - z0);
+  return overlapInFrameOfA(m, S, h);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -385,19 +386,21 @@ export function corners<T extends NumArray>(out: T, o: OBBLike): T {
 // ---------------------------------------------------------------------------------------------
 // Building and transforming boxes
 
+// boundParallelepiped's input: centre (cx, cy, cz) at 0..2, edge vectors w0, w1, w2 (wi0, wi1, wi2)
+// at 3..11, half extents e0, e1, e2 at 12..14; in double.
+const PARALLELEPIPED = /*@__PURE__*/ new Float64Array(15);
+
 /**
  * Writes to `out` the box that bounds the parallelepiped `center + Σ s_i·e_i·w_i` (|s_i| ≤ 1):
  * axes by Gram–Schmidt of the w_i (axis 0 along w0, axis 1 in the plane of w0 and w1, axis 2 their
  * cross product, so the rotation is proper: a reflection in the w_i is folded into the axes), half
  * extent j the support of the parallelepiped along axis j, `Σ_i e_i·|w_i·axis_j|`. Exact when the
  * w_i are orthogonal (rotation and scale); a bound under shear. Collapsed w_i (a singular matrix)
- * fall back to the next usable one, then to any perpendicular.
+ * fall back to the next usable one, then to any perpendicular. The input is in `P` (PARALLELEPIPED's layout).
  */
-function boundParallelepiped<T extends MutableOBBLike>(
-  out: T, cx: number, cy: number, cz: number,
-  w00: number, w01: number, w02: number, w10: number, w11: number, w12: number, w20: number, w21: number, w22: number,
-  e0: number, e1: number, e2: number,
-): T {
+function boundParallelepiped<T extends MutableOBBLike>(out: T, P: Float64Array): T {
+  const cx = P[0], cy = P[1], cz = P[2], e0 = P[12], e1 = P[13], e2 = P[14];
+  const w00 = P[3], w01 = P[4], w02 = P[5], w10 = P[6], w11 = P[7], w12 = P[8], w20 = P[9], w21 = P[10], w22 = P[11];
   const n0 = w00 * w00 + w01 * w01 + w02 * w02;
   const n1 = w10 * w10 + w11 * w11 + w12 * w12;
   const n2 = w20 * w20 + w21 * w21 + w22 * w22;
@@ -476,14 +479,13 @@ export function transform<T extends MutableOBBLike>(out: T, o: OBBLike, m: Reado
   const m0 = m[0], m1 = m[1], m2 = m[2], m4 = m[4], m5 = m[5], m6 = m[6], m8 = m[8], m9 = m[9], m10 = m[10];
   const x = c[0], y = c[1], z = c[2];
   const r0 = r[0], r1 = r[1], r2 = r[2], r3 = r[3], r4 = r[4], r5 = r[5], r6 = r[6], r7 = r[7], r8 = r[8];
-  return boundParallelepiped(
-    out,
-    m0 * x + m4 * y + m8 * z + m[12], m1 * x + m5 * y + m9 * z + m[13], m2 * x + m6 * y + m10 * z + m[14],
-    m0 * r0 + m4 * r1 + m8 * r2, m1 * r0 + m5 * r1 + m9 * r2, m2 * r0 + m6 * r1 + m10 * r2,
-    m0 * r3 + m4 * r4 + m8 * r5, m1 * r3 + m5 * r4 + m9 * r5, m2 * r3 + m6 * r4 + m10 * r5,
-    m0 * r6 + m4 * r7 + m8 * r8, m1 * r6 + m5 * r7 + m9 * r8, m2 * r6 + m6 * r7 + m10 * r8,
-    e0, e1, e2,
-  );
+  const P = PARALLELEPIPED;
+  P[0] = m0 * x + m4 * y + m8 * z + m[12]; P[1] = m1 * x + m5 * y + m9 * z + m[13]; P[2] = m2 * x + m6 * y + m10 * z + m[14];
+  P[3] = m0 * r0 + m4 * r1 + m8 * r2; P[4] = m1 * r0 + m5 * r1 + m9 * r2; P[5] = m2 * r0 + m6 * r1 + m10 * r2;
+  P[6] = m0 * r3 + m4 * r4 + m8 * r5; P[7] = m1 * r3 + m5 * r4 + m9 * r5; P[8] = m2 * r3 + m6 * r4 + m10 * r5;
+  P[9] = m0 * r6 + m4 * r7 + m8 * r8; P[10] = m1 * r6 + m5 * r7 + m9 * r8; P[11] = m2 * r6 + m6 * r7 + m10 * r8;
+  P[12] = e0; P[13] = e1; P[14] = e2;
+  return boundParallelepiped(out, P);
 }
 
 /**
@@ -506,12 +508,11 @@ export function fromAABB<T extends MutableOBBLike>(out: T, box: AABBLike, m?: Re
     return out;
   }
   const m0 = m[0], m1 = m[1], m2 = m[2], m4 = m[4], m5 = m[5], m6 = m[6], m8 = m[8], m9 = m[9], m10 = m[10];
-  return boundParallelepiped(
-    out,
-    m0 * x + m4 * y + m8 * z + m[12], m1 * x + m5 * y + m9 * z + m[13], m2 * x + m6 * y + m10 * z + m[14],
-    m0, m1, m2, m4, m5, m6, m8, m9, m10,
-    e0, e1, e2,
-  );
+  const P = PARALLELEPIPED;
+  P[0] = m0 * x + m4 * y + m8 * z + m[12]; P[1] = m1 * x + m5 * y + m9 * z + m[13]; P[2] = m2 * x + m6 * y + m10 * z + m[14];
+  P[3] = m0; P[4] = m1; P[5] = m2; P[6] = m4; P[7] = m5; P[8] = m6; P[9] = m8; P[10] = m9; P[11] = m10;
+  P[12] = e0; P[13] = e1; P[14] = e2;
+  return boundParallelepiped(out, P);
 }
 
 // Jacobi scratch: the symmetric matrix (row-major 3×3) and its eigenvectors (columns), in double.
