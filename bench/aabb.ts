@@ -17,6 +17,7 @@ import { tightestBox } from '../oracle/boxexact.js';
 import { randomAffine as oracleAffine } from '../oracle/box.js';
 import { exactRayBox, grazingCases } from '../oracle/raybox.js';
 import { POOL, type SpeedCase } from './harness.js';
+import { projective } from './mat4.js';
 import { Errors, Rate, type Accuracy, type AccuracyOptions } from './stats.js';
 import type { Family } from './family.js';
 
@@ -233,10 +234,13 @@ function speed(): SpeedCase[] {
   const boxData = cB.map((b) => b.data), rayData = cR.map((r) => r.data);
   const { one, oneInv, packed, spread, tSpread, tOne } = oneRayScene(rng);
   const tOut64 = new Float32Array(POOL);
+  const rp = new Rng(53), P = Array.from({ length: POOL }, () => projective(rp));
   const hits64 = intersectRayBoxes(tOut64, one, packed), threeHits64 = tSpread.filter((b: unknown) => tOne.intersectsBox(b)).length;
   return [
     { op: 'aabb.transform', method: 'transform', lib: 'raymath', calls: POOL, note: 'centre/extent (Arvo) for affine m',
       fn: () => { for (let i = 0; i < POOL; i++) ra.transform(out, boxes[i], M[i]); do_not_optimize(out); } },
+    { op: 'aabb.transform', method: 'transform, projective m', lib: 'raymath', calls: POOL, note: 'the corner hull',
+      fn: () => { for (let i = 0; i < POOL; i++) ra.transform(out, boxes[i], P[i]); do_not_optimize(out); } },
     { op: 'aabb.transform', method: '8 corners', lib: 'bench', calls: POOL,
       fn: () => { for (let i = 0; i < POOL; i++) eightCorners(out, boxes[i], M[i]); do_not_optimize(out); } },
     { op: 'aabb.transform', method: 'centre/extent only', lib: 'bench', calls: POOL,

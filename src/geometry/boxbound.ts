@@ -30,6 +30,7 @@ export const FLOAT32_MAX = 3.4028234663852886e38;
  * `hi[hj]`: with `f32`, widened outward by `err` and the float32 rounding and kept on its side of the
  * float32 range (docs/box-bounds.md, "The padded outward rounding"); otherwise as computed.
  */
+// 8 positional parameters: a record measured slower here (bench family aabb)
 export function storeAxis(lo: NumArray, li: number, hi: NumArray, hj: number, n: number, f: number, err: number, f32: boolean): void {
   if (f32) {
     n -= err + FLOAT32_WIDEN * (n < 0 ? -n : n) + FLOAT32_TINY;
