@@ -99,16 +99,18 @@ function exactPlace(ray: RayLike, p: ReadonlyNumArray, ia: number, q: ReadonlyNu
   return tMax === Infinity || num << 1074n <= scaled(tMax) * den ? 1 : 2;
 }
 
+// settleDistance's offsets for vertices at the start of their arrays (never written).
+const AT_ZERO = /*@__PURE__*/ new Float64Array(3);
+
 /**
  * The watertight test's decision of a computed `t` (the edge functions said the ray crosses the
  * triangle): a hit iff the exact `t` of the inputs lies in `[0, ray.tMax]`. Returns the distance
  * (`t` clamped to `[0, tMax]`, exactly 0 when the origin is in the triangle's plane) or `Infinity`.
  * Certain cases by the error bound and the exact signs of the vertex depths; the rest exactly
- * (BigInt; a cold path, it allocates). Vertices at `p[ia..]`, `q[ib..]`, `r[ic..]`.
+ * (BigInt; a cold path, it allocates). Vertices at `p[ia..]`, `q[ib..]`, `r[ic..]`, `at = [ia, ib, ic]`.
  */
-export function settleDistance(
-  t: number, ray: RayLike, p: ReadonlyNumArray, ia: number, q: ReadonlyNumArray, ib: number, r: ReadonlyNumArray, ic: number,
-): number {
+export function settleDistance(t: number, ray: RayLike, p: ReadonlyNumArray, q: ReadonlyNumArray, r: ReadonlyNumArray, at: Float64Array): number {
+  const ia = at[0], ib = at[1], ic = at[2];
   const tMax = ray.tMax;
   // NaN (a NaN input, a zero direction), an overflowing t and a negative tMax miss
   if (!(tMax >= 0) || !(t > -Infinity && t < Infinity)) return Infinity;
@@ -198,7 +200,7 @@ export function intersectRayWith(
   const front = za > 0 && zb > 0 && zc > 0;
   if (!(front && t >= 0 && t * T_MARGIN < ray.tMax)) {
     if (front && t > ray.tMax * T_MARGIN) return Infinity;
-    t = settleDistance(t, ray, a, 0, b, 0, c, 0);
+    t = settleDistance(t, ray, a, b, c, AT_ZERO);
     if (t === Infinity) return Infinity;
   }
   if (outBary !== undefined) {
@@ -251,7 +253,7 @@ function rayTriangleHit(
   if (!(za > 0 && zb > 0 && zc > 0 && t >= 0 && t * T_MARGIN < ray.tMax)) {
     if (za > 0 && zb > 0 && zc > 0 && t > ray.tMax * T_MARGIN) return Infinity;
     // the weights are final here (strict signs): only t is settled, as intersectRayWith does
-    t = settleDistance(t, ray, a, 0, b, 0, c, 0);
+    t = settleDistance(t, ray, a, b, c, AT_ZERO);
     if (t === Infinity) return Infinity;
   }
   if (outBary !== undefined) {

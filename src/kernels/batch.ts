@@ -26,6 +26,8 @@ import type { FrustumLike } from '../geometry/frustum.js';
 
 /** Scratch of transformPoints' w = 0 branch (doubles, so the values stored are divideByW's). */
 const W_ZERO = /*@__PURE__*/ new Float64Array(3);
+// settleDistance's vertex offsets [ia, ib, ic] for intersectRayTriangles.
+const TRIANGLE_AT = /*@__PURE__*/ new Float64Array(3);
 
 /**
  * Points `p` mapped by `m` with the divide by `w`, point for point exactly `vec3.transformPoint`:
@@ -336,7 +338,9 @@ export function intersectRayTriangles(outHit: NumArray, ray: RayLike, positions:
     const front = za > 0 && zb > 0 && zc > 0;
     if (!(front && t >= 0 && t * T_MARGIN < tMax)) {
       if (front && t > tMax * T_MARGIN) continue;
-      t = settleDistance(t, ray, positions, ia, positions, ib, positions, ic);
+      const at = TRIANGLE_AT;
+      at[0] = ia; at[1] = ib; at[2] = ic;
+      t = settleDistance(t, ray, positions, positions, positions, at);
       if (t === Infinity) continue;
     }
     // tBest shrinks to the nearest hit so far; a later triangle at the same t keeps the lower index
