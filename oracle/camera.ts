@@ -118,23 +118,31 @@ export function angle64(a: ArrayLike<number>, b: ArrayLike<number>): number {
 }
 
 /**
- * A random camera looking from and at points in [−10, 10]³ with an up vector at least 0.1 rad off
- * the view: a perspective one (finite far, or infinite with `'perspective ∞'`) or an off-centre
- * orthographic one. Input generation for the picking-ray tests and benchmark; no raymath code.
+ * A random view: eye and target in [−10, 10]³ at least 0.1 apart, and an up vector at least 0.1 rad
+ * off the view direction (drawn again until both hold). Shared by the camera generators.
  */
-export function randomCamera(rng: Rng, kind: 'perspective' | 'perspective ∞' | 'ortho'): Camera64 {
+export function randomView(rng: Rng): { eye: Float32Array; target: Float32Array; up: Float32Array } {
   for (;;) {
     const eye = rng.vec3(-10, 10), target = rng.vec3(-10, 10), up = rng.unitVec3();
     const f = [target[0] - eye[0], target[1] - eye[1], target[2] - eye[2]];
     const fl = Math.hypot(f[0], f[1], f[2]);
     const sin = Math.hypot(f[1] * up[2] - f[2] * up[1], f[2] * up[0] - f[0] * up[2], f[0] * up[1] - f[1] * up[0]) / fl;
-    if (!(fl > 0.1 && sin > 0.1)) continue;
-    const near = Math.abs(rng.logMagnitude(-2, 0));
-    if (kind === 'ortho') {
-      const w = rng.range(0.5, 20), h = rng.range(0.5, 20), cx = rng.range(-2, 2), cy = rng.range(-2, 2);
-      return { eye, target, up, kind: 'ortho', left: cx - w / 2, right: cx + w / 2, bottom: cy - h / 2, top: cy + h / 2, near, far: near + rng.range(1, 1000) };
-    }
-    const far = kind === 'perspective ∞' ? Infinity : near * Math.pow(10, rng.range(1, 5));
-    return { eye, target, up, kind: 'perspective', fovy: rng.range(0.2, 2.5), aspect: rng.range(0.4, 2.5), near, far };
+    if (fl > 0.1 && sin > 0.1) return { eye, target, up };
   }
+}
+
+/**
+ * A random camera looking from and at points in [−10, 10]³ with an up vector at least 0.1 rad off
+ * the view: a perspective one (finite far, or infinite with `'perspective ∞'`) or an off-centre
+ * orthographic one. Input generation for the picking-ray tests and benchmark; no raymath code.
+ */
+export function randomCamera(rng: Rng, kind: 'perspective' | 'perspective ∞' | 'ortho'): Camera64 {
+  const { eye, target, up } = randomView(rng);
+  const near = Math.abs(rng.logMagnitude(-2, 0));
+  if (kind === 'ortho') {
+    const w = rng.range(0.5, 20), h = rng.range(0.5, 20), cx = rng.range(-2, 2), cy = rng.range(-2, 2);
+    return { eye, target, up, kind: 'ortho', left: cx - w / 2, right: cx + w / 2, bottom: cy - h / 2, top: cy + h / 2, near, far: near + rng.range(1, 1000) };
+  }
+  const far = kind === 'perspective ∞' ? Infinity : near * Math.pow(10, rng.range(1, 5));
+  return { eye, target, up, kind: 'perspective', fovy: rng.range(0.2, 2.5), aspect: rng.range(0.4, 2.5), near, far };
 }

@@ -3,7 +3,7 @@
  * cameras of the picking measurements: near 0.01–0.1, far 10^3–10^6 or infinite, symmetric or
  * off-axis. The ray comes from the camera's geometry in float64, not from any matrix. Independent of src.
  */
-import { cameraFrame, type Ray64 } from './camera.js';
+import { cameraFrame, randomView, type Ray64 } from './camera.js';
 import type { Rng } from './rng.js';
 
 export interface FrustumCamera64 {
@@ -47,19 +47,13 @@ export function frustumPickRay64(cam: FrustumCamera64, x: number, y: number): Ra
  * centre shifted by up to its own half-size on each axis.
  */
 export function randomFrustumCamera(rng: Rng, offAxis: boolean): FrustumCamera64 {
-  for (;;) {
-    const eye = rng.vec3(-10, 10), target = rng.vec3(-10, 10), up = rng.unitVec3();
-    const f = [target[0] - eye[0], target[1] - eye[1], target[2] - eye[2]];
-    const fl = Math.hypot(f[0], f[1], f[2]);
-    const sin = Math.hypot(f[1] * up[2] - f[2] * up[1], f[2] * up[0] - f[0] * up[2], f[0] * up[1] - f[1] * up[0]) / fl;
-    if (!(fl > 0.1 && sin > 0.1)) continue;
-    const near = Math.pow(10, rng.range(-2, -1));
-    const far = rng.next() < 0.5 ? Infinity : Math.pow(10, rng.range(3, 6));
-    const fovy = rng.range(0.2, 2.5), aspect = rng.range(0.4, 2.5);
-    const hy = near * Math.tan(fovy / 2), hx = hy * aspect;
-    const cx = offAxis ? rng.range(-1, 1) * hx : 0, cy = offAxis ? rng.range(-1, 1) * hy : 0;
-    return { eye, target, up, left: cx - hx, right: cx + hx, bottom: cy - hy, top: cy + hy, near, far, symmetric: !offAxis, fovy, aspect };
-  }
+  const { eye, target, up } = randomView(rng);
+  const near = Math.pow(10, rng.range(-2, -1));
+  const far = rng.next() < 0.5 ? Infinity : Math.pow(10, rng.range(3, 6));
+  const fovy = rng.range(0.2, 2.5), aspect = rng.range(0.4, 2.5);
+  const hy = near * Math.tan(fovy / 2), hx = hy * aspect;
+  const cx = offAxis ? rng.range(-1, 1) * hx : 0, cy = offAxis ? rng.range(-1, 1) * hy : 0;
+  return { eye, target, up, left: cx - hx, right: cx + hx, bottom: cy - hy, top: cy + hy, near, far, symmetric: !offAxis, fovy, aspect };
 }
 
 /**
