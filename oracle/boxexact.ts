@@ -5,20 +5,15 @@
  * integers at scale 2^(2S); divided corners of a projective matrix are compared by
  * cross-multiplying with the exact w, never rounded.
  */
+import { split } from './exact.js';
 
 let S = 1100n;
-const f64 = new Float64Array(1);
-const u64 = new BigUint64Array(f64.buffer);
 
 /** The least S for which x · 2^S is an integer (0 for integers, ±Infinity and 0). */
 function shiftNeeded(x: number): number {
   if (!Number.isFinite(x) || x === 0) return 0;
-  f64[0] = x;
-  const bits = u64[0];
-  const e = Number((bits >> 52n) & 0x7ffn);
-  let mant = bits & ((1n << 52n) - 1n);
-  let exp = e === 0 ? -1074 : e - 1075;
-  if (e !== 0) mant |= 1n << 52n;
+  let [mant, exp] = split(x);
+  if (mant < 0n) mant = -mant;
   while ((mant & 1n) === 0n) { mant >>= 1n; exp++; }
   return exp < 0 ? -exp : 0;
 }
@@ -34,20 +29,11 @@ function useScaleFor(...lists: ArrayLike<number>[]): void {
 export function scaled(x: number): bigint {
   if (!Number.isFinite(x)) throw new RangeError(`scaled(): ${x} is not finite`);
   if (x === 0) return 0n;
-  f64[0] = x;
-  const bits = u64[0];
-  const neg = bits >> 63n === 1n;
-  const e = Number((bits >> 52n) & 0x7ffn);
-  let mant = bits & ((1n << 52n) - 1n);
-  let exp: number;
-  if (e === 0) exp = -1074;
-  else {
-    mant |= 1n << 52n;
-    exp = e - 1075;
-  }
+  const [mant, exp] = split(x);
+  const m = mant < 0n ? -mant : mant;
   const sh = BigInt(exp) + S;
-  const v = sh >= 0n ? mant << sh : mant >> -sh;
-  return neg ? -v : v;
+  const v = sh >= 0n ? m << sh : m >> -sh;
+  return mant < 0n ? -v : v;
 }
 
 interface BoxIn {
@@ -192,28 +178,11 @@ export function compareToScaled(v: number, n: bigint, scale: bigint): number {
   if (v === -Infinity) return -1;
   if (v === 0) return n > 0n ? -1 : n < 0n ? 1 : 0;
   // v = mant · 2^exp exactly
-  f64[0] = v;
-  const bits = u64[0];
-  const e = Number((bits >> 52n) & 0x7ffn);
-  let mant = bits & ((1n << 52n) - 1n);
-  const exp = e === 0 ? -1074 : e - 1075;
-  if (e !== 0) mant |= 1n << 52n;
-  if (bits >> 63n === 1n) mant = -mant;
+  const [mant, exp] = split(v);
   // compare mant · 2^(exp + 2·scale) with n
   const sh = BigInt(exp) + 2n * scale;
   const a = sh >= 0n ? mant << sh : mant, b = sh >= 0n ? n : n << -sh;
   return a > b ? 1 : a < b ? -1 : 0;
-}
-
-/** `mant · 2^exp = v` for a finite non-zero double. */
-function split(v: number): [bigint, bigint] {
-  f64[0] = v;
-  const bits = u64[0];
-  const e = Number((bits >> 52n) & 0x7ffn);
-  let mant = bits & ((1n << 52n) - 1n);
-  if (e !== 0) mant |= 1n << 52n;
-  if (bits >> 63n === 1n) mant = -mant;
-  return [mant, BigInt(e === 0 ? -1074 : e - 1075)];
 }
 
 /** The sign (−1, 0, 1) of `v − X/W` for a double `v` (±Infinity allowed) and integers X, W ≠ 0. */
@@ -222,7 +191,8 @@ function compareToRatio(v: number, X: bigint, W: bigint): number {
   if (v === Infinity) return 1;
   if (v === -Infinity) return -1;
   if (v === 0) return X > 0n ? -1 : X < 0n ? 1 : 0;
-  const [mant, exp] = split(v);
+  const [mant, e] = split(v);
+  const exp = BigInt(e);
   // v·W vs X: mant·W·2^exp vs X
   const a = exp >= 0n ? (mant * W) << exp : mant * W, b = exp >= 0n ? X : X << -exp;
   return a > b ? 1 : a < b ? -1 : 0;

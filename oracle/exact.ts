@@ -11,22 +11,22 @@ export interface Rational {
 const f64 = new Float64Array(1);
 const u64 = new BigUint64Array(f64.buffer);
 
+/** `[mant, exp]` with `mant · 2^exp = x` exactly (mant signed), for a finite non-zero double. */
+export function split(x: number): [bigint, number] {
+  f64[0] = x;
+  const bits = u64[0];
+  const expBits = Number((bits >> 52n) & 0x7ffn);
+  let mant = bits & ((1n << 52n) - 1n);
+  if (expBits !== 0) mant |= 1n << 52n;
+  return [bits >> 63n ? -mant : mant, expBits === 0 ? -1074 : expBits - 1075];
+}
+
 /** The exact value of a finite double as a rational. */
 export function exact(x: number): Rational {
   if (!Number.isFinite(x)) throw new RangeError(`exact(): ${x} is not finite`);
   if (x === 0) return { num: 0n, den: 1n };
-  f64[0] = x;
-  const bits = u64[0];
-  const sign = bits >> 63n ? -1n : 1n;
-  const expBits = Number((bits >> 52n) & 0x7ffn);
-  let mant = bits & ((1n << 52n) - 1n);
-  let e: number;
-  if (expBits === 0) e = -1074;
-  else {
-    mant |= 1n << 52n;
-    e = expBits - 1075;
-  }
-  return e >= 0 ? { num: sign * mant * (1n << BigInt(e)), den: 1n } : reduce({ num: sign * mant, den: 1n << BigInt(-e) });
+  const [mant, e] = split(x);
+  return e >= 0 ? { num: mant * (1n << BigInt(e)), den: 1n } : reduce({ num: mant, den: 1n << BigInt(-e) });
 }
 
 function gcd(a: bigint, b: bigint): bigint {
